@@ -1,0 +1,3 @@
+# drivers: CAN frames and transports, CANopen, device drivers. Knows nothing of physics.
+# Subsystems: moth_subsystem(drivers <sub> DEPS ...), one line each.
+moth_layer(drivers DEPS moth_rt)

@@ -1,0 +1,27 @@
+# Tests mirror the source tree. Every folder below tests/ with a CMakeLists.txt is added, so a
+# new subsystem's tests never touch a shared list. Labels: unit, integration, vcan, slow.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# moth_add_test(NAME SOURCES a.cc b.cc LIBS moth_control LABELS unit [TIMEOUT s])
+function(moth_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:moth_alloc_hook>)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE MOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             MOTH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 120)
+endfunction()
+
+file(GLOB_RECURSE _test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT _test_lists)
+foreach(_list IN LISTS _test_lists)
+  get_filename_component(_dir ${_list} DIRECTORY)
+  add_subdirectory(${_dir})
+endforeach()

@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::puts("moth " MOTH_VERSION); return 0; }
