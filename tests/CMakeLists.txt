@@ -10,7 +10,7 @@ function(moth_add_test name)
     set(ARG_TIMEOUT 600)
   endif()
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:moth_alloc_hook>)
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} moth_rt_core GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE MOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MOTH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name}
@@ -21,6 +21,11 @@ endfunction()
 
 file(GLOB_RECURSE _test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT _test_lists)
+# -DMOTH_TEST_FILTER=<regex> adds only the test folders whose path matches (e.g. "rt/|hil/").
+set(MOTH_TEST_FILTER "" CACHE STRING "Regex: add only the test folders matching it")
+if(MOTH_TEST_FILTER)
+  list(FILTER _test_lists INCLUDE REGEX "${MOTH_TEST_FILTER}")
+endif()
 foreach(_list IN LISTS _test_lists)
   get_filename_component(_dir ${_list} DIRECTORY)
   add_subdirectory(${_dir})

@@ -1,0 +1,458 @@
+#include "hil/config/reader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace moth::hil::config {
+
+struct Context {
+  std::string file;
+  std::vector<std::string> errors;
+};
+
+namespace {
+
+std::string position(const Context& context, const YAML::Mark& mark) {
+  std::ostringstream out;
+  out << context.file;
+  // yaml-cpp marks are 0-based; a node built without a parse has line -1.
+  if (mark.line >= 0) out << ':' << mark.line + 1 << ':' << mark.column + 1;
+  return out.str();
+}
+
+void record(Context& context, const YAML::Mark& mark, const std::string& path,
+            const std::string& message) {
+  context.errors.push_back(position(context, mark) + ": " + (path.empty() ? "(top level)" : path) +
+                           ": " + message);
+}
+
+// What a node looks like, for "got ..." in messages.
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an undefined value";
+  }
+}
+
+std::string format_number(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+bool parse_double(const YAML::Node& node, double& out) {
+  if (!node.IsScalar()) return false;
+  const std::string& s = node.Scalar();
+  if (s == ".inf" || s == "+.inf") {
+    out = std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (s == "-.inf") {
+    out = -std::numeric_limits<double>::infinity();
+    return true;
+  }
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return !s.empty() && end != nullptr && *end == '\0' && std::isfinite(out);
+}
+
+bool parse_long(const YAML::Node& node, long& out) {
+  if (!node.IsScalar()) return false;
+  const std::string& s = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtol(s.c_str(), &end, 10);
+  return !s.empty() && end != nullptr && *end == '\0' && errno == 0;
+}
+
+bool parse_bool(const YAML::Node& node, bool& out) {
+  if (!node.IsScalar()) return false;
+  const std::string& s = node.Scalar();
+  if (s == "true" || s == "True" || s == "yes" || s == "on") {
+    out = true;
+    return true;
+  }
+  if (s == "false" || s == "False" || s == "no" || s == "off") {
+    out = false;
+    return true;
+  }
+  return false;
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out += (i + 1 == words.size()) ? " or " : ", ";
+    out += "'" + words[i] + "'";
+  }
+  return out;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::vector<std::string> messages)
+    : std::runtime_error([&] {
+        std::string text;
+        for (const auto& m : messages) text += (text.empty() ? "" : "\n") + m;
+        return text;
+      }()),
+      messages_(std::move(messages)) {}
+
+bool Range::contains(double x) const {
+  if (min_exclusive ? !(x > min) : !(x >= min)) return false;
+  if (max_exclusive ? !(x < max) : !(x <= max)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool lo = std::isfinite(min);
+  const bool hi = std::isfinite(max);
+  if (!lo && !hi) return "a number";
+  if (lo && !hi && min == 0.0) return min_exclusive ? "a positive number" : "a non-negative number";
+  if (lo && !hi) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + format_number(min);
+  if (!lo && hi) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + format_number(max);
+  return std::string("a number in ") + (min_exclusive ? "(" : "[") + format_number(min) + ", " +
+         format_number(max) + (max_exclusive ? ")" : "]");
+}
+
+void Where::error(const std::string& message) const { record(*context, mark, path, message); }
+
+// ---- Map -------------------------------------------------------------------------------------
+
+Map::Map(std::shared_ptr<Context> context, YAML::Node node, std::string path)
+    : context_(std::move(context)), node_(std::move(node)), path_(std::move(path)) {}
+
+const std::string& Map::file() const { return context_->file; }
+
+std::string Map::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool Map::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+
+YAML::Node Map::value(const std::string& key) {
+  if (std::find(used_.begin(), used_.end(), key) == used_.end()) used_.push_back(key);
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& const_node = node_;  // const lookup: never inserts
+  return const_node[key];
+}
+
+Where Map::where() const { return Where{context_, node_.Mark(), path_}; }
+
+Where Map::where(const std::string& key) const {
+  if (node_.IsMap()) {
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      if (it->first.Scalar() == key) return Where{context_, it->second.Mark(), key_path(key)};
+    }
+  }
+  return Where{context_, node_.Mark(), key_path(key)};
+}
+
+double Map::number(const std::string& key, Range range) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (" + range.describe() + ")");
+    return 0.0;
+  }
+  double x = 0.0;
+  if (!parse_double(v, x)) {
+    record(*context_, v.Mark(), key_path(key), "expected " + range.describe() + ", got " + describe(v));
+    return 0.0;
+  }
+  if (!range.contains(x)) {
+    record(*context_, v.Mark(), key_path(key), "expected " + range.describe() + ", got " + v.Scalar());
+  }
+  return x;
+}
+
+double Map::number_or(const std::string& key, double fallback, Range range) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return fallback;
+  return number(key, range);
+}
+
+long Map::integer(const std::string& key, long min, long max) {
+  YAML::Node v = value(key);
+  const std::string expected =
+      "an integer" + (min == std::numeric_limits<long>::min() && max == std::numeric_limits<long>::max()
+                          ? std::string()
+                          : " in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (" + expected + ")");
+    return 0;
+  }
+  long x = 0;
+  if (!parse_long(v, x)) {
+    record(*context_, v.Mark(), key_path(key), "expected " + expected + ", got " + describe(v));
+    return 0;
+  }
+  if (x < min || x > max) {
+    record(*context_, v.Mark(), key_path(key), "expected " + expected + ", got " + v.Scalar());
+  }
+  return x;
+}
+
+long Map::integer_or(const std::string& key, long fallback, long min, long max) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return fallback;
+  return integer(key, min, max);
+}
+
+std::string Map::string(const std::string& key) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (a string)");
+    return {};
+  }
+  if (!v.IsScalar()) {
+    record(*context_, v.Mark(), key_path(key), "expected a string, got " + describe(v));
+    return {};
+  }
+  return v.Scalar();
+}
+
+std::string Map::string_or(const std::string& key, const std::string& fallback) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return fallback;
+  return string(key);
+}
+
+bool Map::boolean(const std::string& key) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (true or false)");
+    return false;
+  }
+  bool b = false;
+  if (!parse_bool(v, b)) {
+    record(*context_, v.Mark(), key_path(key), "expected true or false, got " + describe(v));
+  }
+  return b;
+}
+
+bool Map::boolean_or(const std::string& key, bool fallback) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return fallback;
+  return boolean(key);
+}
+
+std::string Map::choice(const std::string& key, const std::vector<std::string>& allowed) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (one of " + join(allowed) + ")");
+    return allowed.empty() ? std::string() : allowed.front();
+  }
+  if (!v.IsScalar() || std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end()) {
+    record(*context_, v.Mark(), key_path(key), "expected one of " + join(allowed) + ", got " + describe(v));
+    return allowed.empty() ? std::string() : allowed.front();
+  }
+  return v.Scalar();
+}
+
+std::string Map::choice_or(const std::string& key, const std::string& fallback,
+                           const std::vector<std::string>& allowed) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return fallback;
+  return choice(key, allowed);
+}
+
+namespace {
+std::vector<double> read_numbers(Context& context, const YAML::Node& v, const std::string& path,
+                                 std::size_t size, const Range& range) {
+  const std::string expected = (size > 0 ? "a list of " + std::to_string(size) + " numbers"
+                                         : std::string("a list of numbers")) +
+                               (std::isfinite(range.min) || std::isfinite(range.max)
+                                    ? " (each " + range.describe() + ")"
+                                    : std::string());
+  if (!v.IsSequence()) {
+    record(context, v.Mark(), path, "expected " + expected + ", got " + describe(v));
+    return std::vector<double>(size, 0.0);
+  }
+  if (size > 0 && v.size() != size) {
+    record(context, v.Mark(), path,
+           "expected " + expected + ", got " + std::to_string(v.size()) + " items");
+    return std::vector<double>(size, 0.0);
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    double x = 0.0;
+    const std::string item = path + "[" + std::to_string(i) + "]";
+    if (!parse_double(v[i], x)) {
+      record(context, v[i].Mark(), item, "expected " + range.describe() + ", got " + describe(v[i]));
+    } else if (!range.contains(x)) {
+      record(context, v[i].Mark(), item, "expected " + range.describe() + ", got " + v[i].Scalar());
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<double> Map::numbers(const std::string& key, std::size_t size, Range range) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (a list of numbers)");
+    return std::vector<double>(size, 0.0);
+  }
+  return read_numbers(*context_, v, key_path(key), size, range);
+}
+
+std::vector<double> Map::numbers_or(const std::string& key, const std::vector<double>& fallback,
+                                    std::size_t size, Range range) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return fallback;
+  return numbers(key, size, range);
+}
+
+Map Map::map(const std::string& key) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (a mapping)");
+    return Map(context_, YAML::Node(YAML::NodeType::Map), key_path(key));
+  }
+  if (!v.IsMap()) {
+    record(*context_, v.Mark(), key_path(key), "expected a mapping, got " + describe(v));
+    return Map(context_, YAML::Node(YAML::NodeType::Map), key_path(key));
+  }
+  return Map(context_, v, key_path(key));
+}
+
+std::optional<Map> Map::map_if(const std::string& key) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
+  return map(key);
+}
+
+List Map::list(const std::string& key) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    where().error("missing required key '" + key + "' (a list)");
+    return List(context_, YAML::Node(YAML::NodeType::Sequence), key_path(key));
+  }
+  if (!v.IsSequence()) {
+    record(*context_, v.Mark(), key_path(key), "expected a list, got " + describe(v));
+    return List(context_, YAML::Node(YAML::NodeType::Sequence), key_path(key));
+  }
+  return List(context_, v, key_path(key));
+}
+
+std::optional<List> Map::list_if(const std::string& key) {
+  YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
+  return list(key);
+}
+
+void Map::done() {
+  if (!node_.IsMap()) return;
+  std::vector<std::string> known = used_;
+  std::sort(known.begin(), known.end());
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (std::find(used_.begin(), used_.end(), key) != used_.end()) continue;
+    std::string message = "unknown key '" + key + "'";
+    message += known.empty() ? std::string(" (this mapping takes no keys)")
+                             : " (expected one of " + join(known) + ")";
+    record(*context_, it->first.Mark(), key_path(key), message);
+  }
+}
+
+// ---- List ------------------------------------------------------------------------------------
+
+List::List(std::shared_ptr<Context> context, YAML::Node node, std::string path)
+    : context_(std::move(context)), node_(std::move(node)), path_(std::move(path)) {}
+
+std::size_t List::size() const { return node_.IsSequence() ? node_.size() : 0; }
+
+Where List::where() const { return Where{context_, node_.Mark(), path_}; }
+
+Where List::where_at(std::size_t i) const {
+  return Where{context_, node_[i].Mark(), path_ + "[" + std::to_string(i) + "]"};
+}
+
+Map List::map_at(std::size_t i) {
+  const std::string path = path_ + "[" + std::to_string(i) + "]";
+  YAML::Node v = node_[i];
+  if (!v.IsMap()) {
+    record(*context_, v.Mark(), path, "expected a mapping, got " + describe(v));
+    return Map(context_, YAML::Node(YAML::NodeType::Map), path);
+  }
+  return Map(context_, v, path);
+}
+
+double List::number_at(std::size_t i, Range range) {
+  const std::string path = path_ + "[" + std::to_string(i) + "]";
+  YAML::Node v = node_[i];
+  double x = 0.0;
+  if (!parse_double(v, x)) {
+    record(*context_, v.Mark(), path, "expected " + range.describe() + ", got " + describe(v));
+    return 0.0;
+  }
+  if (!range.contains(x)) {
+    record(*context_, v.Mark(), path, "expected " + range.describe() + ", got " + v.Scalar());
+  }
+  return x;
+}
+
+std::vector<double> List::numbers_at(std::size_t i, std::size_t size, Range range) {
+  return read_numbers(*context_, node_[i], path_ + "[" + std::to_string(i) + "]", size, range);
+}
+
+// ---- Document --------------------------------------------------------------------------------
+
+Document::Document(std::shared_ptr<Context> context, YAML::Node node)
+    : context_(std::move(context)), node_(std::move(node)) {}
+
+Document Document::parse(const std::string& text, const std::string& name) {
+  auto context = std::make_shared<Context>();
+  context->file = name;
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({position(*context, e.mark) + ": YAML syntax error: " + e.msg});
+  }
+  if (!node.IsMap()) {
+    throw ConfigError({position(*context, node.Mark()) +
+                       ": (top level): expected a mapping of keys, got " + describe(node)});
+  }
+  return Document(context, node);
+}
+
+Document Document::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw ConfigError({path + ": cannot open the file (" +
+                       (std::filesystem::exists(path) ? "not readable" : "no such file") + ")"});
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse(buffer.str(), path);
+}
+
+Map Document::root() { return Map(context_, node_, ""); }
+bool Document::has_errors() const { return !context_->errors.empty(); }
+const std::vector<std::string>& Document::errors() const { return context_->errors; }
+void Document::throw_if_errors() const {
+  if (has_errors()) throw ConfigError(context_->errors);
+}
+const std::string& Document::file() const { return context_->file; }
+
+std::string Document::resolve(const std::string& relative) const {
+  std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(context_->file).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace moth::hil::config

@@ -1,0 +1,135 @@
+#include "hil/scenario/runner.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "hil/scenario/summary_json.h"
+
+namespace moth::hil {
+namespace {
+
+// Writes log.csv as rows arrive, and keeps them if asked; prints the progress line.
+class RunWriter final : public rt::RunObserver {
+ public:
+  RunWriter(const RunOptions& options, const std::vector<std::string>& names,
+            std::vector<rt::SignalRow>* kept)
+      : options_(options), names_(names), kept_(kept) {
+    if (!options.out_dir.empty()) {
+      const std::string path = options.out_dir + "/log.csv";
+      csv_ = std::fopen(path.c_str(), "w");
+      if (csv_ == nullptr) throw std::runtime_error("cannot write " + path);
+      std::setvbuf(csv_, nullptr, _IOFBF, 1 << 20);
+      std::fputs("cycle,time_s", csv_);
+      for (const auto& n : names_) std::fprintf(csv_, ",%s", n.c_str());
+      std::fputc('\n', csv_);
+    }
+    tty_ = isatty(STDERR_FILENO) != 0;
+  }
+  ~RunWriter() override { close(); }
+  RunWriter(const RunWriter&) = delete;
+  RunWriter& operator=(const RunWriter&) = delete;
+
+  void close() {
+    if (csv_ != nullptr) std::fclose(csv_);
+    csv_ = nullptr;
+  }
+
+  void on_row(const rt::SignalRow& row) override {
+    if (kept_ != nullptr) kept_->push_back(row);
+    if (csv_ == nullptr) return;
+    std::fprintf(csv_, "%llu,%.6f", static_cast<unsigned long long>(row.cycle), row.time_s);
+    for (std::size_t i = 0; i < names_.size(); ++i) std::fprintf(csv_, ",%.9g", row.values[i]);
+    std::fputc('\n', csv_);
+  }
+
+  void on_progress(const rt::Progress& p) override {
+    if (!options_.show_progress) return;
+    const double rtf = p.wall_time_s > 0 ? p.sim_time_s / p.wall_time_s : 0.0;
+    const bool final_line = rt::is_terminal(p.state);
+    // On a terminal: one line rewritten in place. In a log (CI): a line every 10 % of the run.
+    if (tty_) {
+      std::fprintf(stderr, "\r  sim %8.3f / %.3f s   wall %7.2f s   real-time factor %7.2fx   %-9s",
+                   p.sim_time_s, p.duration_s, p.wall_time_s, rtf, rt::to_string(p.state));
+      if (final_line) std::fputc('\n', stderr);
+      std::fflush(stderr);
+    } else {
+      const int decile = p.duration_s > 0 ? static_cast<int>(10.0 * p.sim_time_s / p.duration_s) : 10;
+      if (decile > last_decile_ || final_line) {
+        last_decile_ = decile;
+        std::fprintf(stderr, "  sim %8.3f / %.3f s   wall %7.2f s   real-time factor %7.2fx   %s\n",
+                     p.sim_time_s, p.duration_s, p.wall_time_s, rtf, rt::to_string(p.state));
+      }
+    }
+  }
+
+  bool stop_requested() override {
+    return options_.stop_flag != nullptr && options_.stop_flag->load(std::memory_order_relaxed);
+  }
+
+ private:
+  const RunOptions& options_;
+  const std::vector<std::string>& names_;
+  std::vector<rt::SignalRow>* kept_;
+  std::FILE* csv_ = nullptr;
+  bool tty_ = false;
+  int last_decile_ = -1;
+};
+
+}  // namespace
+
+std::vector<double> RunOutcome::column(const std::string& signal) const {
+  for (std::size_t i = 0; i < signal_names.size(); ++i) {
+    if (signal_names[i] == signal) {
+      std::vector<double> out;
+      out.reserve(rows.size());
+      for (const auto& row : rows) out.push_back(row.values[i]);
+      return out;
+    }
+  }
+  throw std::out_of_range("no signal '" + signal + "' in this run");
+}
+
+RunOutcome run_scenario(Scenario& scenario, const RunOptions& options) {
+  rt::ExecutiveConfig config = scenario.executive;
+  if (options.clock) config.clock = *options.clock;
+  if (options.duration_s) config.duration_s = *options.duration_s;
+  config.rt.require = options.require_rt;
+
+  std::vector<rt::Task*> tasks;
+  tasks.reserve(scenario.tasks.size());
+  for (auto& t : scenario.tasks) tasks.push_back(t.get());
+  rt::Executive executive(config, tasks);
+  executive.configure();
+
+  RunOutcome outcome;
+  outcome.signal_names = executive.signals().names();
+  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+  RunWriter writer(options, outcome.signal_names, options.keep_rows ? &outcome.rows : nullptr);
+  outcome.result = executive.run(writer);
+  writer.close();
+
+  for (const auto& task : scenario.tasks) task->report(outcome.metrics);
+  outcome.wakeup_latency = rt::summarize(executive.stats().wakeup_latency);
+  outcome.compute_time = rt::summarize(executive.stats().compute_time);
+  outcome.overruns = executive.stats().overruns.load();
+  outcome.missed_slots = executive.stats().missed_slots.load();
+
+  if (!options.out_dir.empty()) {
+    write_summary_json(options.out_dir + "/summary.json", scenario, config, outcome);
+  }
+  return outcome;
+}
+
+RunOutcome run_stepped(Scenario& scenario, double duration_s) {
+  RunOptions options;
+  options.clock = rt::ClockKind::kStepped;
+  if (duration_s >= 0) options.duration_s = duration_s;
+  options.keep_rows = true;
+  return run_scenario(scenario, options);
+}
+
+}  // namespace moth::hil

@@ -1,0 +1,240 @@
+#include "rt/core/executive.h"
+
+#include <sched.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "rt/core/alloc_guard.h"
+#include "rt/core/cycle_clock.h"
+
+namespace moth::rt {
+
+Executive::Executive(const ExecutiveConfig& config, std::vector<Task*> tasks)
+    : config_(config),
+      tasks_(std::move(tasks)),
+      stats_(std::make_unique<CycleStats>()),
+      rows_(std::make_unique<SpscRing<SignalRow, kRowRingSize>>()) {
+  if (config_.period_ns <= 0) throw std::invalid_argument("executive: period must be positive");
+  if (config_.log_every_n_cycles < 1) config_.log_every_n_cycles = 1;
+}
+
+Executive::~Executive() = default;
+
+void Executive::configure() {
+  TaskSetup setup{signals_, static_cast<double>(config_.period_ns) * 1e-9};
+  for (Task* task : tasks_) {
+    try {
+      task->configure(setup);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("task '") + task->name() + "': " + e.what());
+    }
+  }
+  configured_ = true;
+}
+
+void Executive::apply(Event event) noexcept {
+  const State now = state_.load(std::memory_order_relaxed);
+  const auto next = next_state(now, event, fault_latched_);
+  if (next) state_.store(*next, std::memory_order_release);
+}
+
+void Executive::latch_fault(const CycleTime& time, const char* who, const char* reason) noexcept {
+  if (fault_latched_) return;  // keep the first cause
+  fault_latched_ = true;
+  fault_.set("fault at cycle %llu (t=%.3f s): %s: %s", static_cast<unsigned long long>(time.cycle),
+             time.time_s, who, reason);
+}
+
+bool Executive::publish_row(std::uint64_t cycle, double time_s) noexcept {
+  SignalRow& row = signals_.current_row();
+  row.cycle = cycle;
+  row.time_s = time_s;
+  if (config_.clock == ClockKind::kStepped) {
+    // Virtual time: wait for the consumer rather than lose a row. The producer's view of the
+    // size is an upper bound, so once it shows room the push cannot fail.
+    while (rows_->size_approx() >= rows_->capacity()) sched_yield();
+  }
+  return rows_->try_push(row);  // real time: a full ring drops the row, and the ring counts it
+}
+
+void Executive::cycle_thread_main() {
+  if (config_.clock == ClockKind::kRealtime) thread_report_ = prepare_this_thread(config_.rt);
+  const std::uint64_t allocations_before = rt_allocation_count();
+  mark_this_thread_rt(true);
+  apply(Event::kArm);
+  thread_ready_.store(true, std::memory_order_release);
+
+  // Armed: wait for the start (or a stop before anything moved).
+  Request request{};
+  for (;;) {
+    if (requests_.try_pop(request)) {
+      if (request == Request::kStart) break;
+      apply(Event::kStop);
+      mark_this_thread_rt(false);
+      return;
+    }
+    sleep_until_ns(monotonic_now_ns() + 100'000);
+  }
+  apply(Event::kStart);
+
+  CycleClock clock(config_.clock);
+  const std::int64_t period_ns = config_.period_ns;
+  const double period_s = static_cast<double>(period_ns) * 1e-9;
+  const std::int64_t origin_ns = clock.origin_ns(period_ns);
+  const auto run_cycles = static_cast<std::uint64_t>(std::llround(config_.duration_s / period_s));
+  const auto stop_timeout_cycles =
+      static_cast<std::uint64_t>(std::llround(config_.safe_stop_timeout_s / period_s));
+  std::int64_t deadline_ns = origin_ns;
+  std::uint64_t slot = 0;          // deadline index, skipped slots included
+  std::uint64_t stopping_since = 0;
+  bool started = false;
+
+  while (!is_terminal(state_.load(std::memory_order_relaxed))) {
+    const std::int64_t wake_ns = clock.wait_until(deadline_ns);
+    const std::int64_t work_start_ns = monotonic_now_ns();
+    if (config_.clock == ClockKind::kRealtime) stats_->wakeup_latency.record(wake_ns - deadline_ns);
+
+    while (requests_.try_pop(request)) {
+      if (request == Request::kStop) {
+        apply(Event::kStop);
+      } else {
+        ignored_requests_.fetch_add(1, std::memory_order_relaxed);
+      }
+    }
+
+    const CycleTime time{slot, static_cast<double>(deadline_ns - origin_ns) * 1e-9, period_s};
+    State state = state_.load(std::memory_order_relaxed);
+    if (state == State::kRunning) {
+      if (!started) {
+        started = true;
+        for (Task* task : tasks_) {
+          if (task->start(time) != Status::kOk) {
+            latch_fault(time, task->name(), task->fault_reason());
+            break;
+          }
+        }
+      }
+      if (!fault_latched_) {
+        for (Task* task : tasks_) {
+          if (task->step(time) != Status::kOk) {
+            latch_fault(time, task->name(), task->fault_reason());
+            break;
+          }
+        }
+      }
+      if (fault_latched_) {
+        apply(Event::kFault);
+      } else if (slot + 1 >= run_cycles) {
+        apply(Event::kDurationElapsed);
+      }
+      state = state_.load(std::memory_order_relaxed);
+      if (state == State::kStopping) stopping_since = slot + 1;
+    } else if (state == State::kStopping) {
+      bool all_done = true;
+      for (Task* task : tasks_) {
+        if (task->stopping_step(time) != StopProgress::kDone) all_done = false;
+      }
+      if (all_done || slot - stopping_since >= stop_timeout_cycles) {
+        for (Task* task : tasks_) task->stop(time);
+        if (!all_done) {
+          if (fault_.empty()) {
+            fault_.set("fault at cycle %llu (t=%.3f s): executive: safe stop did not finish within %.3f s",
+                       static_cast<unsigned long long>(time.cycle), time.time_s,
+                       config_.safe_stop_timeout_s);
+          }
+          apply(Event::kFault);
+        } else {
+          apply(Event::kStopComplete);
+        }
+      }
+    }
+
+    if (slot % static_cast<std::uint64_t>(config_.log_every_n_cycles) == 0) {
+      (void)publish_row(slot, time.time_s);
+    }
+    cycles_run_.fetch_add(1, std::memory_order_relaxed);
+    sim_time_ns_.store(deadline_ns - origin_ns, std::memory_order_relaxed);
+    stats_->cycles.fetch_add(1, std::memory_order_relaxed);
+
+    const std::int64_t end_ns = monotonic_now_ns();
+    stats_->compute_time.record(end_ns - work_start_ns);
+    if (config_.clock == ClockKind::kStepped) {
+      deadline_ns += period_ns;
+      ++slot;
+    } else {
+      const NextSlot next = next_slot(deadline_ns, end_ns, period_ns, config_.overrun_policy);
+      if (next.overrun) stats_->overruns.fetch_add(1, std::memory_order_relaxed);
+      stats_->missed_slots.fetch_add(next.missed, std::memory_order_relaxed);
+      deadline_ns = next.deadline_ns;
+      slot += 1 + next.missed;
+    }
+  }
+  rt_allocations_.store(rt_allocation_count() - allocations_before, std::memory_order_relaxed);
+  mark_this_thread_rt(false);
+}
+
+RunResult Executive::run(RunObserver& observer) {
+  if (!configured_) configure();
+  RunResult result;
+  result.allocation_guard_active = allocation_hook_installed();
+  if (config_.clock == ClockKind::kRealtime) result.rt_setup = prepare_process(config_.rt);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  std::thread cycle_thread([this] { cycle_thread_main(); });
+  while (!thread_ready_.load(std::memory_order_acquire)) std::this_thread::yield();
+  result.rt_setup.append(thread_report_);
+
+  if (config_.rt.require && config_.clock == ClockKind::kRealtime && !result.rt_setup.all_ok()) {
+    (void)requests_.try_push(Request::kStop);
+    cycle_thread.join();
+    std::string failed;
+    for (const auto& s : result.rt_setup.steps) {
+      if (!s.ok && !s.skipped) failed += "\n  " + s.step + ": " + s.detail;
+    }
+    throw std::runtime_error("RT set-up failed and --require-rt is set:" + failed);
+  }
+  (void)requests_.try_push(Request::kStart);
+
+  bool stop_sent = false;
+  double next_progress_s = 0.0;
+  SignalRow row;
+  auto progress = [&] {
+    return Progress{static_cast<double>(sim_time_ns_.load(std::memory_order_relaxed)) * 1e-9, wall_s(),
+                    config_.duration_s, cycles_run_.load(std::memory_order_relaxed), state()};
+  };
+  for (;;) {
+    const bool finished = is_terminal(state());  // read before draining: no row comes after
+    bool drained_any = false;
+    while (rows_->try_pop(row)) {
+      observer.on_row(row);
+      ++result.rows_logged;
+      drained_any = true;
+    }
+    if (finished) break;
+    if (!stop_sent && observer.stop_requested()) stop_sent = requests_.try_push(Request::kStop);
+    if (wall_s() >= next_progress_s) {
+      observer.on_progress(progress());
+      next_progress_s = wall_s() + 0.2;
+    }
+    if (!drained_any) std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  cycle_thread.join();
+  observer.on_progress(progress());
+
+  result.state = state();
+  if (result.state == State::kFault) result.fault = fault_.text;
+  result.cycles = cycles_run_.load();
+  result.sim_time_s = static_cast<double>(sim_time_ns_.load()) * 1e-9;
+  result.wall_time_s = wall_s();
+  result.rows_lost = rows_->dropped_total();
+  result.rt_allocations = rt_allocations_.load();
+  result.ignored_requests = ignored_requests_.load();
+  return result;
+}
+
+}  // namespace moth::rt

@@ -1,0 +1,62 @@
+#pragma once
+// A task is one block of a scenario, stepped once per cycle in a fixed order.
+//
+// Lifecycle (ros2_control's split between non-RT prepare and RT perform):
+//   configure()  non-RT, before the loop starts: may allocate, read files, register signals,
+//                throw std::exception with a clear message. All storage is sized here.
+//   start()      RT thread, once, at the first cycle: must not allocate, lock, log or block.
+//   step()       RT thread, every cycle while running.
+//   stopping_step()  RT thread, every cycle while the executive is in its safe stop: bring
+//                the hardware to rest (ramp velocities down, hold position) and return kDone
+//                when it is; the executive stops when every task is done or the safe-stop
+//                timeout runs out.
+//   stop()       RT thread, once, after the safe stop.
+//   report()     non-RT, after the loop has ended: metrics for summary.json.
+#include <cstdint>
+
+#include "rt/core/metrics.h"
+#include "rt/core/signal_log.h"
+#include "rt/core/status.h"
+
+namespace moth::rt {
+
+// Time as the tasks see it. In stepped mode time_s advances by exactly period_s per cycle; in
+// real-time mode it is the cycle's deadline, so skipped slots (overrun policy "skip") show as a
+// jump of cycle and time_s while period_s stays the nominal step of the task models.
+struct CycleTime {
+  std::uint64_t cycle{};  // 0 at the first running cycle
+  double time_s{};        // cycle * period_s in stepped mode
+  double period_s{};      // nominal period (the fixed step of every discrete model)
+};
+
+enum class StopProgress : std::uint8_t { kDone, kInProgress };
+
+// What a task may use at configure time.
+struct TaskSetup {
+  SignalRegistry& signals;
+  double period_s;
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+
+  [[nodiscard]] virtual const char* name() const noexcept = 0;
+
+  virtual void configure(TaskSetup& setup) = 0;
+  virtual Status start(const CycleTime& /*time*/) noexcept { return Status::kOk; }
+  virtual Status step(const CycleTime& time) noexcept = 0;
+  virtual StopProgress stopping_step(const CycleTime& /*time*/) noexcept {
+    return StopProgress::kDone;
+  }
+  virtual void stop(const CycleTime& /*time*/) noexcept {}
+  virtual void report(Metrics& /*metrics*/) const {}
+
+  // Why the last start/step returned kFault. Fixed storage; valid until the next call.
+  [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
+
+ protected:
+  FaultText fault_;
+};
+
+}  // namespace moth::rt

@@ -1,0 +1,229 @@
+#include "rt/core/executive.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "rt/core/alloc_guard.h"
+
+namespace moth::rt {
+namespace {
+
+// Integrates a constant acceleration and records what the executive asked of it.
+class CountingTask final : public Task {
+ public:
+  explicit CountingTask(double fault_at_s = -1.0, int stop_cycles = 3)
+      : fault_at_s_(fault_at_s), stop_cycles_(stop_cycles) {}
+  const char* name() const noexcept override { return "counting"; }
+  void configure(TaskSetup& setup) override {
+    x_ = setup.signals.add("x_m");
+    v_ = setup.signals.add("v_mps");
+    dt_s_ = setup.period_s;
+    history_.reserve(1);  // configure may allocate
+  }
+  Status start(const CycleTime& t) noexcept override {
+    ++starts_;
+    first_cycle_ = t.cycle;
+    return Status::kOk;
+  }
+  Status step(const CycleTime& t) noexcept override {
+    if (fault_at_s_ >= 0 && t.time_s >= fault_at_s_) {
+      fault_.set("test fault at %.3f s", t.time_s);
+      return Status::kFault;
+    }
+    ++steps_;
+    last_time_s_ = t.time_s;
+    v_mps_ += 1.0 * dt_s_;
+    x_m_ += v_mps_ * dt_s_;
+    *x_ = x_m_;
+    *v_ = v_mps_;
+    return Status::kOk;
+  }
+  StopProgress stopping_step(const CycleTime&) noexcept override {
+    ++stopping_steps_;
+    return stopping_steps_ >= stop_cycles_ ? StopProgress::kDone : StopProgress::kInProgress;
+  }
+  void stop(const CycleTime&) noexcept override { ++stops_; }
+  void report(Metrics& m) const override { m.set("steps", static_cast<double>(steps_)); }
+
+  int starts_ = 0, stops_ = 0, stopping_steps_ = 0;
+  std::uint64_t steps_ = 0, first_cycle_ = 99;
+  double last_time_s_ = 0.0;
+
+ private:
+  double fault_at_s_;
+  int stop_cycles_;
+  double* x_ = nullptr;
+  double* v_ = nullptr;
+  double dt_s_ = 0.0;
+  double x_m_ = 0.0, v_mps_ = 0.0;
+  std::vector<int> history_;
+};
+
+class RowCollector final : public RunObserver {
+ public:
+  void on_row(const SignalRow& row) override { rows.push_back(row); }
+  std::vector<SignalRow> rows;
+};
+
+ExecutiveConfig stepped(double duration_s) {
+  ExecutiveConfig c;
+  c.clock = ClockKind::kStepped;
+  c.duration_s = duration_s;
+  return c;
+}
+
+TEST(Executive, SteppedRunStepsExactlyDurationOverPeriodCycles) {
+  CountingTask task;
+  Executive exec(stepped(2.0), {&task});
+  RowCollector rows;
+  const RunResult r = exec.run(rows);
+  EXPECT_EQ(r.state, State::kStopped);
+  EXPECT_EQ(task.starts_, 1);
+  EXPECT_EQ(task.first_cycle_, 0u);
+  EXPECT_EQ(task.steps_, 2000u);
+  EXPECT_DOUBLE_EQ(task.last_time_s_, 1.999);  // cycle k runs at k * 1 ms
+  EXPECT_EQ(task.stopping_steps_, 3);
+  EXPECT_EQ(task.stops_, 1);
+  // Every cycle is logged, running and stopping alike, and nothing is lost.
+  EXPECT_EQ(r.rows_logged, 2003u);
+  EXPECT_EQ(rows.rows.size(), 2003u);
+  EXPECT_EQ(r.rows_lost, 0u);
+  for (std::size_t i = 0; i < rows.rows.size(); ++i) ASSERT_EQ(rows.rows[i].cycle, i);
+  // x = a t^2 / 2 with the semi-implicit Euler sum: a dt^2 n(n+1)/2.
+  const double n = 2000;
+  EXPECT_NEAR(rows.rows[1999].values[0], 1e-6 * n * (n + 1) / 2, 1e-12);
+}
+
+TEST(Executive, NoAllocationOnTheCycleThreadAfterStart) {
+  ASSERT_TRUE(allocation_hook_installed());
+  CountingTask task;
+  Executive exec(stepped(1.0), {&task});
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
+  EXPECT_TRUE(r.allocation_guard_active);
+  EXPECT_EQ(r.rt_allocations, 0u);
+}
+
+class AllocatingTask final : public Task {
+ public:
+  const char* name() const noexcept override { return "allocating"; }
+  void configure(TaskSetup&) override {}
+  Status step(const CycleTime& t) noexcept override {
+    if (t.cycle == 10) {
+      auto* p = new int(3);  // deliberately breaks the rule
+      asm volatile("" : : "g"(p) : "memory");
+      delete p;
+    }
+    return Status::kOk;
+  }
+};
+
+TEST(Executive, AllocationGuardCatchesAnAllocatingTask) {
+  AllocatingTask task;
+  Executive exec(stepped(0.1), {&task});
+  RunObserver quiet;
+  EXPECT_EQ(exec.run(quiet).rt_allocations, 1u);
+}
+
+TEST(Executive, FaultEndsInSafeStopThenFaultStateWithReason) {
+  CountingTask task(/*fault_at_s=*/0.5);
+  Executive exec(stepped(2.0), {&task});
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
+  EXPECT_EQ(r.state, State::kFault);
+  EXPECT_EQ(task.steps_, 500u);
+  EXPECT_EQ(task.stopping_steps_, 3);  // the safe stop ran
+  EXPECT_EQ(task.stops_, 1);
+  EXPECT_NE(r.fault.find("cycle 500"), std::string::npos) << r.fault;
+  EXPECT_NE(r.fault.find("counting: test fault at 0.500 s"), std::string::npos) << r.fault;
+}
+
+TEST(Executive, SafeStopTimeoutIsAFault) {
+  CountingTask task(-1.0, /*stop_cycles=*/1'000'000);
+  ExecutiveConfig c = stepped(0.1);
+  c.safe_stop_timeout_s = 0.05;
+  Executive exec(c, {&task});
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
+  EXPECT_EQ(r.state, State::kFault);
+  EXPECT_NEAR(task.stopping_steps_, 51, 1);
+  EXPECT_NE(r.fault.find("safe stop did not finish"), std::string::npos) << r.fault;
+}
+
+class StopAfter final : public RunObserver {
+ public:
+  explicit StopAfter(std::size_t rows) : rows_(rows) {}
+  void on_row(const SignalRow&) override { ++seen_; }
+  bool stop_requested() override { return seen_ >= rows_; }
+
+ private:
+  std::size_t rows_;
+  std::size_t seen_ = 0;
+};
+
+TEST(Executive, StopRequestFromTheNonRtSideEndsInSafeStop) {
+  CountingTask task;
+  Executive exec(stepped(1e6), {&task});  // would run for ~11 days of sim time
+  StopAfter observer(100);
+  const RunResult r = exec.run(observer);
+  EXPECT_EQ(r.state, State::kStopped);
+  EXPECT_EQ(task.stopping_steps_, 3);
+  EXPECT_GE(task.steps_, 100u);
+  EXPECT_LT(task.steps_, 100'000'000u);
+}
+
+TEST(Executive, SteppedRunsAreDeterministic) {
+  auto run_once = [] {
+    CountingTask task;
+    Executive exec(stepped(0.5), {&task});
+    RowCollector rows;
+    (void)exec.run(rows);
+    return rows.rows;
+  };
+  const auto a = run_once();
+  const auto b = run_once();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].cycle, b[i].cycle);
+    ASSERT_EQ(std::memcmp(a[i].values, b[i].values, sizeof(a[i].values)), 0) << "row " << i;
+  }
+}
+
+TEST(Executive, RealtimeClockRunsAtThePeriod) {
+  CountingTask task;
+  ExecutiveConfig c;
+  c.clock = ClockKind::kRealtime;
+  c.duration_s = 0.05;
+  c.rt.lock_memory = false;
+  c.rt.heap_reserve_bytes = 0;
+  c.rt.priority = 0;
+  Executive exec(c, {&task});
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
+  EXPECT_EQ(r.state, State::kStopped);
+  // 50 slots; with skip some may be passed over on a loaded machine, never run twice.
+  EXPECT_LE(task.steps_ + exec.stats().missed_slots.load(), 50u);
+  EXPECT_EQ(exec.stats().wakeup_latency.count(), r.cycles);
+}
+
+TEST(Executive, ConfigureErrorNamesTheTask) {
+  class Bad final : public Task {
+   public:
+    const char* name() const noexcept override { return "bad-task"; }
+    void configure(TaskSetup&) override { throw std::invalid_argument("mass_kg must be positive"); }
+    Status step(const CycleTime&) noexcept override { return Status::kOk; }
+  } bad;
+  Executive exec(stepped(1.0), {&bad});
+  try {
+    exec.configure();
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "task 'bad-task': mass_kg must be positive");
+  }
+}
+
+}  // namespace
+}  // namespace moth::rt
