@@ -1,0 +1,2 @@
+moth_add_test(control_dtc_delay_identification_test SOURCES delay_identification_test.cc LIBS moth_control_dtc LABELS unit)
+moth_add_test(control_dtc_delay_compensation_test SOURCES delay_compensation_test.cc LIBS moth_control_dtc LABELS unit)
