@@ -8,9 +8,12 @@ namespace moth::hil {
 const std::vector<ScenarioKind>& scenario_kinds() {
   static const std::vector<ScenarioKind> kinds = {
       {"demo", &build_demo_scenario, "PD-servoed mass tracking a sine; exercises the executive"},
-      {"table_calibration", &build_table_calibration_scenario, "identifies the tables' response delay (chirp + ARX fit)"},
-      {"cor_collision", &build_cor_collision_scenario, "payload thrown at an undamped contact through the tables: CoR vs theory"},
-      {"space_hil", &build_space_hil_scenario, "teleoperated massive-payload HIL (thesis 2.4-2.5): operator, virtual arm, delay line, slave law, payload, tables, rig"},
+      {"table_calibration", &build_table_calibration_scenario,
+       "identifies the tables' response delay (chirp + ARX fit)"},
+      {"cor_collision", &build_cor_collision_scenario,
+       "payload thrown at an undamped contact through the tables: CoR vs theory"},
+      {"space_hil", &build_space_hil_scenario,
+       "teleoperated massive-payload HIL (thesis 2.4-2.5): operator, delay line, slave arm, rig"},
   };
   return kinds;
 }

@@ -45,7 +45,8 @@ class ReferenceTask final : public rt::Task {
     publish();
     return rt::Status::kOk;
   }
-  // Safe stop: hold where the mass is now, with zero reference speed.
+  // Safe stop: hold where the mass is now, with zero reference speed. The plant says when the
+  // mass is at rest.
   rt::StopProgress stopping_step(const rt::CycleTime&) noexcept override {
     if (!holding_) {
       holding_ = true;
@@ -54,8 +55,7 @@ class ReferenceTask final : public rt::Task {
     bus_.x_ref_m = hold_m_;
     bus_.v_ref_mps = 0.0;
     publish();
-    return std::abs(bus_.v_mps) < model_.rest_speed_mps ? rt::StopProgress::kDone
-                                                        : rt::StopProgress::kInProgress;
+    return rt::StopProgress::kDone;
   }
 
  private:
@@ -126,7 +126,8 @@ class PlantTask final : public rt::Task {
   rt::StopProgress stopping_step(const rt::CycleTime&) noexcept override {
     integrate();
     ++stopping_cycles_;
-    return rt::StopProgress::kDone;
+    return std::abs(bus_.v_mps) < model_.rest_speed_mps ? rt::StopProgress::kDone
+                                                        : rt::StopProgress::kInProgress;
   }
   void report(rt::Metrics& metrics) const override {
     metrics.set("tracking_rms_m", samples_ ? std::sqrt(sum_sq_error_ / static_cast<double>(samples_)) : 0.0);

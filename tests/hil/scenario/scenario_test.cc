@@ -27,12 +27,13 @@ const std::string kDemo = std::string(MOTH_SOURCE_DIR) + "/config/scenarios/demo
 TEST(DemoScenario, TracksItsReferenceAndStopsSafely) {
   Scenario s = load_scenario(kDemo);
   EXPECT_EQ(s.kind, "demo");
-  RunOutcome out = run_stepped(s, 4.0);
+  RunOutcome out = run_stepped(s, 10.0);
   EXPECT_EQ(out.result.state, rt::State::kStopped);
   EXPECT_EQ(out.result.rt_allocations, 0u);
-  // A PD servo with kp = 400 N/m, kd = 40 N s/m on 2 kg tracks a 0.5 Hz, 0.1 m sine with a
-  // feed-forward-free error of order |G_err(jw)| * A ~ (w^2 m / kp) * A = 4.9e-3 * 0.1 m.
-  EXPECT_LT(out.metrics.at("tracking_rms_m"), 1e-3);
+  // PD with velocity feed-forward on m = 2 kg, c = 0.5 N s/m: the error transfer function is
+  // E(s) = (m s^2 + c s) / (m s^2 + kd s + kp); at w = pi rad/s, |E| = 19.80 / 400.5 = 0.04944,
+  // so the steady error is a 4.94 mm sine, 3.50 mm rms. The start-up transient adds a little.
+  EXPECT_NEAR(out.metrics.at("tracking_rms_m"), 3.50e-3, 0.1e-3);
   EXPECT_LT(std::abs(out.metrics.at("final_speed_mps")), 1e-3);  // the safe stop brought it to rest
   const auto x = out.column("x_m");
   ASSERT_EQ(x.size(), out.result.rows_logged);

@@ -1,0 +1,26 @@
+# HILS 1 with a 4500 kg payload (Table 2.3), thesis §2.5.2-2.5.3 (Fig. 2.12, 2.13).
+#   moth run config/scenarios/hils1.yaml --clock stepped --out DIR
+# The slave arm transfers the payload along x at a constant 0.01 m/s for 20 s, then stops; no
+# communication delay. The virtual arm on earth must predict the slave arm: max_position_error_m
+# = max |x_vir - x_s| <= 0.5 mm; mean_force_error_N = mean |f_s - f_vir| (the thesis: the simple
+# spring-damper model reproduces the mean force, not its oscillation).
+name: hils1
+kind: space_hil
+description: 4500 kg payload at 0.01 m/s for 20 s, no delay; virtual arm vs slave arm (thesis 2.5.2-2.5.3)
+duration_s: 30
+executive:
+  period_s: 0.001
+  clock: stepped
+payload: {file: ../payloads/payload-4500kg.yaml}
+tables: {file: ../rig/tables.yaml}
+compensation: {mode: predict, delay_from: ../rig/table-delay.yaml}
+slave_rig: {file: ../rig/slave-rig.yaml}
+# Gains: Table 2.2 (K_c is Table 2.2's K_v; the file says why).
+teleop: {file: ../teleop/thesis-table-2.2.yaml, force_feedback: true, delay_s: 0}
+operator:
+  master_force_N:          # [t_s, f_x_N]: 1.4 N (0.01 m/s) from 1 s to 21 s
+    - [0.0, 0.0]
+    - [1.0, 0.0]
+    - [1.0, 1.4]
+    - [21.0, 1.4]
+    - [21.0, 0.0]

@@ -1,0 +1,79 @@
+#pragma once
+// Tasks that connect the virtual payload to the (simulated) tables, shared by the space HIL
+// scenarios:
+//   TableCommandTask  control side: the table command from the payload state, through the
+//                     delay-time compensation (off: the current pose; predict: tau ahead).
+//   TableServoTask    plant side: the X-Y + HEXA servo; on the real rig the table drivers take
+//                     its place, with the same bus.
+// Table frame: the table pose is the payload pose relative to the payload's home, added to the
+// table's home: [p_WB - p_home + table_home_xyz; rpy(q_WB) + table_home_rpy]. The payload's home
+// orientation is the identity (the grip frame is aligned with the payload frame at the start).
+#include "control/dtc/delay_compensation.h"
+#include "control/payload/payload_dynamics.h"
+#include "plant/rig/table_servo.h"
+#include "rt/core/task.h"
+
+namespace moth::hil {
+
+struct TableBus {
+  plant::Pose6 command{plant::Pose6::Zero()};  // written by TableCommandTask (or a calibration)
+  control::Vector6 command_velocity{control::Vector6::Zero()};
+  plant::Pose6 actual{plant::Pose6::Zero()};  // written by TableServoTask
+  plant::Vector6 actual_velocity{plant::Vector6::Zero()};
+};
+
+struct PayloadBus {
+  control::PayloadState state;  // written by the payload task
+  control::Wrench wrench;       // the wrench applied this cycle (from the F/T reading)
+};
+
+class TableCommandTask final : public rt::Task {
+ public:
+  TableCommandTask(const control::PayloadModel& payload,
+                   const control::DelayCompensationModel& model, const PayloadBus& payload_bus,
+                   TableBus& table_bus, const Eigen::Vector3d& payload_home_m,
+                   const plant::Pose6& table_home);
+  [[nodiscard]] const char* name() const noexcept override { return "table_command"; }
+  void configure(rt::TaskSetup& setup) override;
+  // Computes the first command, so that TableServoTask::start() can begin there (a payload
+  // that starts moving, with compensation on, is commanded v*tau ahead at once).
+  rt::Status start(const rt::CycleTime& time) noexcept override;
+  rt::Status step(const rt::CycleTime& time) noexcept override;
+  rt::StopProgress stopping_step(const rt::CycleTime& time) noexcept override;
+
+ private:
+  const control::PayloadModel& payload_;
+  const control::DelayCompensationModel& model_;
+  const PayloadBus& payload_bus_;
+  TableBus& table_bus_;
+  Eigen::Vector3d payload_home_m_;
+  plant::Pose6 table_home_;
+  double* prediction_m_{};  // |commanded - current| translation (the compensation's lead)
+};
+
+class TableServoTask final : public rt::Task {
+ public:
+  TableServoTask(const plant::TableServoModel& model, TableBus& bus, const plant::Pose6& home);
+  [[nodiscard]] const char* name() const noexcept override { return "tables"; }
+  void configure(rt::TaskSetup& setup) override;
+  // The tables start at rest at the first command (the bus command written by the commanding
+  // task's start(), else the home pose). Must come after the commanding task.
+  rt::Status start(const rt::CycleTime& time) noexcept override;
+  rt::Status step(const rt::CycleTime& time) noexcept override;
+  // Safe stop: hold the last command until the tables are at rest.
+  rt::StopProgress stopping_step(const rt::CycleTime& time) noexcept override;
+  void report(rt::Metrics& metrics) const override;
+  [[nodiscard]] const plant::TableServo& servo() const noexcept { return servo_; }
+
+ private:
+  void publish() noexcept;
+  const plant::TableServoModel& model_;
+  TableBus& bus_;
+  plant::Pose6 home_;
+  plant::TableServo servo_;
+  double* command_[6]{};
+  double* actual_[6]{};
+  double max_lag_m_{};  // max |command - actual| translation over the run
+};
+
+}  // namespace moth::hil

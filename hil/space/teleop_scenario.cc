@@ -1,0 +1,111 @@
+// kind: space_hil — the thesis' §2.4-2.5 teleoperation HIL experiments, end to end in-process.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "control/delay/delay_line.h"
+#include "control/teleop/earth_side.h"
+#include "hil/space/rig_tasks.h"
+#include "hil/space/space_config.h"
+#include "hil/space/space_scenarios.h"
+#include "hil/space/teleop_config.h"
+#include "hil/space/teleop_tasks.h"
+
+namespace moth::hil {
+namespace {
+
+// Everything the tasks refer to, kept alive by Scenario::shared.
+struct SpaceHilModels {
+  control::PayloadModel payload;
+  control::EarthSideModel earth;
+  control::OperatorScriptModel script;
+  TeleopConfig teleop;
+  control::DelayCompensationModel compensation;
+  plant::TableServoModel tables;
+  plant::SlaveRigModel rig;
+  TeleopMetricsConfig metrics;
+  TeleopBus bus;
+  PayloadBus payload_bus;
+  TableBus table_bus;
+};
+
+}  // namespace
+
+void build_space_hil_scenario(config::Map& root, const config::Document& doc, Scenario& out) {
+  auto m = std::make_shared<SpaceHilModels>();
+  {
+    config::Map payload = root.map("payload");
+    m->payload = read_payload(payload, doc);
+    payload.done();
+  }
+  // The earth-side prediction model of the payload (eq. 2.8): by default the same mass and
+  // inertia (the thesis' "m and I are known"); virtual_payload gives it a modelling error.
+  control::PayloadModel virtual_payload = m->payload;
+  if (auto v = root.map_if("virtual_payload")) {
+    virtual_payload = read_payload(*v, doc);
+    v->done();
+  }
+  if (auto t = root.map_if("tables")) {
+    m->tables = read_tables(*t, doc);
+    t->done();
+  }
+  {
+    config::Map c = root.map("compensation");
+    m->compensation = read_compensation(c, doc);
+    c.done();
+  }
+  {
+    config::Map t = root.map("teleop");
+    m->teleop = read_teleop(t, doc);
+    if (m->teleop.delay_s >= 0.0) {  // a negative one is reported by the reader already
+      try {
+        const double period_s = static_cast<double>(out.executive.period_ns) * 1e-9;
+        (void)control::delay_samples(m->teleop.delay_s, period_s, "delay_s");
+      } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        t.where("delay_s").error(what.substr(what.find(": ") + 2));  // the path is prefixed
+      }
+    }
+    t.done();
+  }
+  {
+    config::Map o = root.map("operator");
+    m->script = read_operator(o);
+    o.done();
+  }
+  if (auto r = root.map_if("slave_rig")) {
+    m->rig = read_slave_rig(*r, doc);
+    r->done();
+  }
+  if (auto x = root.map_if("metrics")) {
+    m->metrics = read_teleop_metrics(*x);
+    x->done();
+  }
+  if (doc.has_errors()) return;  // the models may be half-read; load_scenario reports it all
+
+  m->earth.arm = m->teleop.virtual_arm;
+  m->earth.contact = m->teleop.contact;
+  m->earth.payload =
+      control::make_virtual_payload_model(virtual_payload.mass_kg, virtual_payload.inertia_B_kgm2);
+
+  // Every pose starts at the origin of the rig frame: the hand holds the grip on the tables at
+  // their home, the HIL payload's centre of mass (= the grip) is there, and so are the virtual
+  // arm and the virtual payload's grip point.
+  const Eigen::Vector3d payload_home_m = Eigen::Vector3d::Zero();
+  const plant::Pose6 table_home = plant::Pose6::Zero();
+  TeleopBus& bus = m->bus;
+  out.tasks.push_back(std::make_unique<EarthTask>(m->script, m->earth, bus));
+  out.tasks.push_back(std::make_unique<UplinkTask>(m->teleop.delay_s, bus));
+  out.tasks.push_back(std::make_unique<SlaveLawTask>(m->teleop.slave_law, bus));
+  out.tasks.push_back(std::make_unique<HilPayloadTask>(m->payload, bus, m->payload_bus));
+  out.tasks.push_back(std::make_unique<TableCommandTask>(
+      m->payload, m->compensation, m->payload_bus, m->table_bus, payload_home_m, table_home));
+  out.tasks.push_back(std::make_unique<TableServoTask>(m->tables, m->table_bus, table_home));
+  out.tasks.push_back(std::make_unique<SlaveRigTask>(m->rig, m->table_bus, bus));
+  out.tasks.push_back(std::make_unique<DownlinkTask>(m->teleop.delay_s, bus));
+  out.tasks.push_back(
+      std::make_unique<TeleopMetricsTask>(m->metrics, m->payload.mass_kg, bus, m->payload_bus));
+  out.shared.push_back(m);
+}
+
+}  // namespace moth::hil

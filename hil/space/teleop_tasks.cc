@@ -1,0 +1,257 @@
+#include "hil/space/teleop_tasks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "control/payload/pose6.h"
+
+namespace moth::hil {
+namespace {
+
+constexpr const char* kXyz[3] = {"x", "y", "z"};
+constexpr const char* kPose[6] = {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"};
+constexpr const char* kWrench[6] = {"x_N", "y_N", "z_N", "tx_Nm", "ty_Nm", "tz_Nm"};
+
+// Registers prefix_<axis>_<unit> for the three translational axes.
+void add3(rt::TaskSetup& setup, const std::string& prefix, const char* unit, double* (&slots)[3]) {
+  for (int i = 0; i < 3; ++i) {
+    slots[i] = setup.signals.add(prefix + "_" + kXyz[i] + "_" + unit);
+  }
+}
+
+template <class Slots, class V>
+void write3(const Slots& slots, const V& v) noexcept {
+  for (int i = 0; i < 3; ++i) *slots[i] = v(i);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------- earth
+void EarthTask::configure(rt::TaskSetup& setup) {
+  control::validate(script_);
+  control::validate(model_);
+  control::reset(bus_.earth, Pose6::Zero());
+  bus_.master_force_N.setZero();
+  script_data_ = {};
+  add3(setup, "f_m", "N", f_m_);
+  add3(setup, "x_vir", "m", x_vir_);
+  add3(setup, "v_vir", "mps", v_vir_);
+  add3(setup, "f_vir", "N", f_vir_);
+  add3(setup, "x_t", "m", x_t_);
+  add3(setup, "v_t", "mps", v_t_);
+  x_s_earth_ = setup.signals.add("x_s_on_earth_x_m");
+  f_s_earth_ = setup.signals.add("f_s_on_earth_x_N");
+}
+
+rt::Status EarthTask::step(const rt::CycleTime& time) noexcept {
+  bus_.master_force_N = control::master_force_at(script_, script_data_, time.time_s);
+  if (!control::step_earth_side(model_, bus_.earth, bus_.master_force_N, time.period_s)) {
+    fault_.set("earth: the virtual arm or payload reached pitch +-90 deg (B(phi) is singular)");
+    return rt::Status::kFault;
+  }
+  write3(f_m_, bus_.master_force_N);
+  write3(x_vir_, bus_.earth.arm.pose);
+  write3(v_vir_, bus_.earth.arm.velocity);
+  write3(f_vir_, bus_.earth.arm.contact_force_N);
+  write3(x_t_, bus_.earth.payload.pose);
+  write3(v_t_, bus_.earth.payload.velocity);
+  // What the operator's display shows of the slave: the downlink of the previous cycle.
+  *x_s_earth_ = bus_.on_earth.slave_pose(0);
+  *f_s_earth_ = bus_.on_earth.measured_wrench_N(0);
+  return rt::Status::kOk;
+}
+
+// --------------------------------------------------------------------------- delay lines
+void UplinkTask::configure(rt::TaskSetup& setup) {
+  UplinkSample initial;  // operator at rest, virtual arm at its start pose
+  initial.virtual_pose = bus_.earth.arm.pose;
+  line_.configure(delay_s_, setup.period_s, initial, "teleop.delay_s");
+  bus_.on_orbit = initial;
+}
+
+rt::Status UplinkTask::step(const rt::CycleTime&) noexcept {
+  UplinkSample sent;
+  sent.master_force_N = bus_.master_force_N;
+  sent.virtual_pose = bus_.earth.arm.pose;
+  sent.virtual_force_N = bus_.earth.arm.contact_force_N;
+  bus_.on_orbit = line_.push(sent);
+  return rt::Status::kOk;
+}
+
+void DownlinkTask::configure(rt::TaskSetup& setup) {
+  DownlinkSample initial;
+  initial.slave_pose = bus_.slave_pose;
+  line_.configure(delay_s_, setup.period_s, initial, "teleop.delay_s");
+  bus_.on_earth = initial;
+}
+
+rt::Status DownlinkTask::step(const rt::CycleTime&) noexcept {
+  DownlinkSample sent;
+  sent.slave_pose = bus_.slave_pose;
+  sent.slave_velocity = bus_.slave_velocity;
+  sent.measured_wrench_N = bus_.measured_wrench_W;
+  bus_.on_earth = line_.push(sent);
+  return rt::Status::kOk;
+}
+
+// ----------------------------------------------------------------------------- orbit
+void SlaveLawTask::configure(rt::TaskSetup& setup) {
+  control::validate(model_);
+  control::reset(data_);
+  add3(setup, "v_s_r", "mps", v_r_);
+  add3(setup, "v_s_c", "mps", v_c_);
+  x_vir_delayed_ = setup.signals.add("x_vir_delayed_x_m");
+  f_vir_delayed_ = setup.signals.add("f_vir_delayed_x_N");
+}
+
+rt::Status SlaveLawTask::step(const rt::CycleTime&) noexcept {
+  control::SlaveArmLawIn& in = bus_.law_in;
+  in.master_force_delayed_N = bus_.on_orbit.master_force_N;
+  in.virtual_pose_delayed = bus_.on_orbit.virtual_pose;
+  in.slave_pose = bus_.slave_pose;
+  in.slave_velocity_mps = bus_.slave_velocity;
+  in.measured_wrench_N = bus_.measured_wrench_W;
+  control::slave_velocity_command(model_, data_, in, bus_.law);
+  write3(v_r_, bus_.law.reference_velocity_mps);
+  write3(v_c_, bus_.law.velocity_command_mps);
+  *x_vir_delayed_ = in.virtual_pose_delayed(0);
+  *f_vir_delayed_ = bus_.on_orbit.virtual_force_N(0);
+  return rt::Status::kOk;
+}
+
+// ------------------------------------------------------------------------- HIL payload
+void HilPayloadTask::configure(rt::TaskSetup& setup) {
+  control::validate(model_);
+  dt_s_ = setup.period_s;
+  out_.state = control::PayloadState{};
+  out_.wrench = control::Wrench{};
+  for (int i = 0; i < 6; ++i) x_[i] = setup.signals.add(std::string("payload_") + kPose[i]);
+  for (int i = 0; i < 3; ++i)
+    v_[i] = setup.signals.add(std::string("payload_v_") + kXyz[i] + "_mps");
+}
+
+rt::Status HilPayloadTask::step(const rt::CycleTime&) noexcept {
+  // The grip sits at the centre of mass: the measured force and torque act there unchanged.
+  out_.wrench.force_W_N = bus_.measured_wrench_W.head<3>();
+  out_.wrench.torque_W_Nm = bus_.measured_wrench_W.tail<3>();
+  control::step_payload(model_, out_.state, out_.wrench, dt_s_);
+  const Pose6 x = control::pose6_of(out_.state);
+  for (int i = 0; i < 6; ++i) *x_[i] = x(i);
+  write3(v_, out_.state.v_WB_W_mps);
+  return rt::Status::kOk;
+}
+
+// --------------------------------------------------------------------------------- rig
+void SlaveRigTask::configure(rt::TaskSetup& setup) {
+  rig_.configure(model_, setup.period_s);
+  rig_.reset(tables_.actual);  // the hand holds the grip where the tables start
+  for (int i = 0; i < 6; ++i) x_s_[i] = setup.signals.add(std::string("x_s_") + kPose[i]);
+  add3(setup, "v_s", "mps", v_s_);
+  for (int i = 0; i < 6; ++i) f_s_[i] = setup.signals.add(std::string("f_s_") + kWrench[i]);
+  f_true_x_ = setup.signals.add("f_s_true_x_N");
+  publish();
+}
+
+void SlaveRigTask::publish() noexcept {
+  bus_.slave_pose = rig_.arm().pose();
+  bus_.slave_velocity = rig_.arm().velocity();
+  // The reading is in the sensor frame, which turns with the grip: into the world frame with
+  // the orientation the tables report.
+  const Eigen::Matrix3d R_WS = control::quat_of_rpy(tables_.actual.tail<3>()).toRotationMatrix();
+  const Vector6& f_S = rig_.ft_reading_S();
+  bus_.measured_wrench_W.head<3>().noalias() = R_WS * f_S.head<3>();
+  bus_.measured_wrench_W.tail<3>().noalias() = R_WS * f_S.tail<3>();
+  for (int i = 0; i < 6; ++i) {
+    *x_s_[i] = bus_.slave_pose(i);
+    *f_s_[i] = bus_.measured_wrench_W(i);
+  }
+  write3(v_s_, bus_.slave_velocity);
+  *f_true_x_ = rig_.true_wrench_W()(0);
+}
+
+rt::Status SlaveRigTask::step(const rt::CycleTime&) noexcept {
+  const rt::Status s =
+      rig_.step(bus_.law.velocity_command_mps, tables_.actual, tables_.actual_velocity);
+  publish();
+  if (s != rt::Status::kOk) fault_.set("slave rig: %s", rig_.fault_reason());
+  return s;
+}
+
+rt::StopProgress SlaveRigTask::stopping_step(const rt::CycleTime&) noexcept {
+  if (rig_.step(Vector6::Zero(), tables_.actual, tables_.actual_velocity) != rt::Status::kOk) {
+    return rt::StopProgress::kDone;  // a faulted part is off; nothing more to bring to rest
+  }
+  publish();
+  return rig_.arm().velocity().norm() < 1e-6 ? rt::StopProgress::kDone
+                                             : rt::StopProgress::kInProgress;
+}
+
+// ----------------------------------------------------------------------------- metrics
+void TeleopMetricsTask::configure(rt::TaskSetup& setup) { dt_s_ = setup.period_s; }
+
+rt::Status TeleopMetricsTask::step(const rt::CycleTime& time) noexcept {
+  const control::SlaveArmLawIn& in = bus_.law_in;
+  const double force_N = in.measured_wrench_N.head<3>().norm();
+  max_force_N_ = std::max(max_force_N_, force_N);
+  sum_force_sq_ += force_N * force_N;
+  const double position_error_m =
+      (in.virtual_pose_delayed.head<3>() - in.slave_pose.head<3>()).norm();
+  max_position_error_m_ = std::max(max_position_error_m_, position_error_m);
+  sum_position_error_sq_ += position_error_m * position_error_m;
+  const Eigen::Vector3d force_error =
+      in.measured_wrench_N.head<3>() - bus_.on_orbit.virtual_force_N.head<3>();
+  sum_force_error_N_ += force_error.norm();
+  sum_force_bias_N_ += force_error(0);
+  max_virtual_force_N_ =
+      std::max(max_virtual_force_N_, bus_.earth.arm.contact_force_N.head<3>().norm());
+  ++samples_;
+
+  if (config_.momentum_check) {
+    const double v_r = bus_.law.reference_velocity_mps(0);
+    const double t = time.time_s;
+    const bool in_window = t >= config_.window_start_s - 1e-9 && t < config_.window_end_s - 1e-9;
+    if (in_window) {
+      if (!window_started_) {
+        window_started_ = true;
+        reference_before_mps_ = reference_previous_mps_;
+        payload_momentum_start_Ns_ = payload_momentum_previous_Ns_;  // before this cycle's step
+      }
+      impulse_Ns_ += in.measured_wrench_N(0) * dt_s_;
+      reference_end_mps_ = v_r;
+      payload_momentum_end_Ns_ = mass_kg_ * payload_.state.v_WB_W_mps(0);
+      const double band = config_.settle_band * std::abs(v_r - reference_before_mps_);
+      if (std::abs(in.slave_velocity_mps(0) - v_r) > band) {
+        last_outside_s_ = t;
+        impulse_at_settle_Ns_ = impulse_Ns_;
+      }
+    }
+    reference_previous_mps_ = v_r;
+    payload_momentum_previous_Ns_ = mass_kg_ * payload_.state.v_WB_W_mps(0);
+  }
+  return rt::Status::kOk;
+}
+
+void TeleopMetricsTask::report(rt::Metrics& metrics) const {
+  const double n = samples_ > 0 ? static_cast<double>(samples_) : 1.0;
+  metrics.set("max_force_N", max_force_N_);
+  metrics.set("force_mse_N2", sum_force_sq_ / n);
+  metrics.set("max_position_error_m", max_position_error_m_);
+  metrics.set("mean_force_error_N", sum_force_error_N_ / n);
+  metrics.set("mean_force_bias_N", sum_force_bias_N_ / n);
+  metrics.set("position_error_rms_m", std::sqrt(sum_position_error_sq_ / n));
+  metrics.set("max_virtual_force_N", max_virtual_force_N_);
+  if (config_.momentum_check) {
+    metrics.set("momentum_required_Ns", mass_kg_ * (reference_end_mps_ - reference_before_mps_));
+    metrics.set("impulse_measured_Ns", impulse_Ns_);
+    // Settled from the first cycle after the last one outside the band.
+    const double settle_s =
+        last_outside_s_ < 0.0 ? 0.0 : last_outside_s_ + dt_s_ - config_.window_start_s;
+    metrics.set("settle_time_s", settle_s);
+    metrics.set("impulse_to_settle_Ns", impulse_at_settle_Ns_);
+    metrics.set("payload_momentum_change_Ns",
+                payload_momentum_end_Ns_ - payload_momentum_start_Ns_);
+  }
+}
+
+}  // namespace moth::hil

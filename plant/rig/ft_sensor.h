@@ -1,0 +1,50 @@
+#pragma once
+// The 6-axis F/T sensor's measurement: what the sensor reports for the wrench it carries.
+//
+//   reading = quantise(wrench_S + bias + noise),  noise ~ N(0, noise_std^2) per axis, seeded
+//
+// wrench_S is expressed in the sensor frame S (fixed to the grip, so it turns with the HEXA
+// table). The bias is the residual offset left after taring (drift, temperature); the quantum is
+// one count of the sensor's converter; the noise is white at the sample rate. A true wrench
+// beyond the sensor's range on any axis is an overload fault (the reading would saturate, and a
+// real rig stops), never a silent clip.
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "plant/rig/seeded_noise.h"
+#include "rt/core/status.h"
+
+namespace moth::plant {
+
+struct FtSensorModel {
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  Vector6 bias{Vector6::Zero()};          // [N; Nm]
+  Vector6 noise_std{Vector6::Zero()};     // [N; Nm], standard deviation per sample
+  Vector6 resolution{Vector6::Zero()};    // [N; Nm], one count; 0: not quantised
+  Vector6 range{Vector6::Constant(1e9)};  // [N; Nm], |true wrench| above it: overload fault
+  std::uint64_t seed{1};
+};
+
+// Throws std::invalid_argument naming the field on a negative or non-finite noise or resolution,
+// a non-finite bias, or a non-positive range.
+void validate(const FtSensorModel& model);
+
+class FtSensor {
+ public:
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+  void configure(const FtSensorModel& model);  // throws on a bad model
+  void reset() noexcept;                       // the noise sequence restarts from the seed
+
+  // One sample of `wrench_S` into `reading`. kFault (reading untouched) on an overload.
+  [[nodiscard]] rt::Status measure(const Vector6& wrench_S, Vector6& reading) noexcept;
+
+  [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
+
+ private:
+  FtSensorModel model_;
+  SeededNoise noise_;
+  rt::FaultText fault_;
+};
+
+}  // namespace moth::plant

@@ -1,0 +1,1 @@
+moth_add_test(control_delay_line_test SOURCES delay_line_test.cc LIBS moth_control_delay LABELS unit)

@@ -1,0 +1,3 @@
+moth_add_test(control_teleop_slave_arm_law_test SOURCES slave_arm_law_test.cc LIBS moth_control_teleop LABELS unit)
+moth_add_test(control_teleop_virtual_side_test SOURCES virtual_side_test.cc LIBS moth_control_teleop LABELS unit)
+moth_add_test(control_teleop_operator_script_test SOURCES operator_script_test.cc LIBS moth_control_teleop LABELS unit)

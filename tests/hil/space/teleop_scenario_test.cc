@@ -1,0 +1,121 @@
+// The thesis' §2.4-2.5 experiments as regression tests (kind space_hil, stepped mode), with the
+// issue's tolerances. Each runs the shipped scenario file end to end: scripted operator, virtual
+// arm and payload, delay line, slave-arm law, HIL payload, delay-time compensation, tables and
+// rig plant, exactly as `moth run X.yaml --clock stepped` does.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rt/core/state_machine.h"
+#include "teleop_test_util.h"
+
+namespace moth::hil {
+namespace {
+
+using teleop_test::run_file;
+using teleop_test::scenario_copy;
+using teleop_test::shipped;
+
+// A run that ended normally and never allocated on the cycle thread.
+void expect_clean(const RunOutcome& run) {
+  EXPECT_EQ(run.result.state, rt::State::kStopped) << run.result.fault;
+  EXPECT_TRUE(run.result.fault.empty()) << run.result.fault;
+  EXPECT_TRUE(run.result.allocation_guard_active);  // the count below means something
+  EXPECT_EQ(run.result.rt_allocations, 0u);
+}
+
+TEST(SpaceHil, HilsValidityImpulseEqualsTheRequiredMomentum) {
+  // §2.4.1: 3000 kg from 0 to 0.01 m/s needs m dv = 30 Ns. The HIL payload integrates the
+  // measured force, so over a window long enough for it to reach v_s,r the impulse must match
+  // m dv; the issue's tolerance is 1 %. The force loop is first order in the payload's speed,
+  // tau = m K_s = 2.143 s, so the 2 % settling time is tau ln 50 = 8.38 s; the grip compliance
+  // and the arm's 10 ms lag add a few tens of ms: 0.5 s tolerance.
+  const RunOutcome run = run_file(shipped("hils-validity.yaml"));
+  expect_clean(run);
+  const double momentum = run.metrics.at("momentum_required_Ns");
+  EXPECT_NEAR(momentum, 30.0, 1e-9);
+  EXPECT_NEAR(run.metrics.at("impulse_measured_Ns"), momentum, 0.01 * momentum);
+  EXPECT_NEAR(run.metrics.at("settle_time_s"), 3000.0 / 1400.0 * std::log(50.0), 0.5);
+  // The payload's own momentum change is the impulse it was given (exact integrator).
+  EXPECT_NEAR(run.metrics.at("payload_momentum_change_Ns"), run.metrics.at("impulse_measured_Ns"),
+              1e-6);
+}
+
+TEST(SpaceHil, ForceFeedbackLowersTheMaximumForceAndTheMse) {
+  // §2.4.2: with force feedback max 18 N and MSE 5.41 N^2, without 23 N and 15.35 N^2; the
+  // issue asks that both be lower with force feedback.
+  const RunOutcome on = run_file(shipped("ff-on.yaml"));
+  const RunOutcome off = run_file(shipped("ff-off.yaml"));
+  expect_clean(on);
+  expect_clean(off);
+  EXPECT_LT(on.metrics.at("max_force_N"), off.metrics.at("max_force_N"));
+  EXPECT_LT(on.metrics.at("force_mse_N2"), off.metrics.at("force_mse_N2"));
+  // With feedback the force cannot much exceed what the admittance allows: v_s,r / K_s = 14 N
+  // (a stiff grip reaches it, the compliant one slightly less; noise adds < 0.2 N).
+  EXPECT_LT(on.metrics.at("max_force_N"), 14.0 + 0.2);
+  EXPECT_GT(on.metrics.at("max_force_N"), 10.0);
+}
+
+void expect_hils1(const char* file) {
+  // §2.5.2-2.5.3, no delay: the virtual arm must follow the slave within 0.5 mm (the issue).
+  // The mean force is reproduced: both arms give their payloads the same momentum, so the mean
+  // of f_s - f_vir is the difference of final momenta over the run (< 0.05 N), and the mean
+  // |f_s - f_vir| stays at the level of the sensor noise and the grip's transient (< 0.2 N).
+  SCOPED_TRACE(file);
+  const RunOutcome run = run_file(shipped(file));
+  expect_clean(run);
+  EXPECT_LE(run.metrics.at("max_position_error_m"), 0.5e-3);
+  EXPECT_LT(std::abs(run.metrics.at("mean_force_bias_N")), 0.05);
+  EXPECT_LT(run.metrics.at("mean_force_error_N"), 0.2);
+}
+
+TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm4500kg) { expect_hils1("hils1.yaml"); }
+TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm3000kg) { expect_hils1("hils1-3000kg.yaml"); }
+TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm6000kg) { expect_hils1("hils1-6000kg.yaml"); }
+
+TEST(SpaceHil, Hils2PredictsTheSlaveThroughAFiveSecondDelay) {
+  // §2.5.4-2.5.5: max force about 28 N (the scripted operator is shaped for it; 15 % band), and
+  // after shifting by the delay the virtual arm is within 2 mm of the slave (the issue).
+  const RunOutcome run = run_file(shipped("hils2.yaml"), /*keep_rows=*/true);
+  expect_clean(run);
+  EXPECT_LE(run.metrics.at("max_position_error_m"), 2e-3);
+  EXPECT_NEAR(run.metrics.at("max_force_N"), 28.0, 0.15 * 28.0);
+
+  // The delay line is exact to the sample: the slave's reference starts 5000 cycles after the
+  // operator's push, and the downlink shows the slave on earth 5000 cycles after it moved.
+  const std::vector<double> f_m = run.column("f_m_x_N");
+  const std::vector<double> v_r = run.column("v_s_r_x_mps");
+  const std::vector<double> x_s = run.column("x_s_x_m");
+  const std::vector<double> x_s_earth = run.column("x_s_on_earth_x_m");
+  auto first_nonzero = [](const std::vector<double>& v) {
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v[k] != 0.0) return k;
+    }
+    return v.size();
+  };
+  const std::size_t push = first_nonzero(f_m);
+  ASSERT_LT(push, f_m.size());
+  EXPECT_EQ(first_nonzero(v_r), push + 5000);
+  for (std::size_t k = 5001; k < x_s.size(); k += 997) {
+    // The earth task logs the downlink of the previous cycle.
+    ASSERT_EQ(x_s_earth[k], x_s[k - 5001]) << "cycle " << k;
+  }
+}
+
+TEST(SpaceHil, WithoutDelayCompensationTheStiffUnmitigatedLoopGainsEnergy) {
+  // Why the tables' response delay must be compensated ([55], DESIGN.md): in ff-off the slave
+  // holds the grip through K_ft = 5e4 N/m with D_ft = 300 Ns/m, and the tables' 7.57 ms delay
+  // acts as a negative damping K_ft tau = 378 Ns/m > D_ft. Uncompensated, the payload's
+  // oscillation grows until the F/T sensor overloads; ff-off.yaml (compensated) runs clean.
+  const RunOutcome run =
+      run_file(scenario_copy("ff-off.yaml", "ff-off-uncompensated.yaml",
+                             {{"compensation: {mode: predict, delay_from: " + teleop_test::kConfig +
+                                   "/rig/table-delay.yaml}",
+                               "compensation: {mode: off}"}}));
+  EXPECT_EQ(run.result.state, rt::State::kFault);
+  EXPECT_THAT(run.result.fault, ::testing::HasSubstr("F/T sensor overload"));
+}
+
+}  // namespace
+}  // namespace moth::hil
