@@ -41,7 +41,7 @@ rt::Status TableCommandTask::step(const rt::CycleTime&) noexcept {
 rt::Status TableCommandTask::start(const rt::CycleTime& time) noexcept { return step(time); }
 
 rt::StopProgress TableCommandTask::stopping_step(const rt::CycleTime&) noexcept {
-  // Leave the last command in place: the tables hold it (TableServoTask waits for rest).
+  // The payload no longer moves; the tables' stop is TableServoTask's ramp.
   return rt::StopProgress::kDone;
 }
 
@@ -52,6 +52,7 @@ TableServoTask::TableServoTask(const plant::TableServoModel& model, TableBus& bu
 void TableServoTask::configure(rt::TaskSetup& setup) {
   servo_.configure(model_, setup.period_s);
   servo_.reset(home_);
+  period_s_ = setup.period_s;
   bus_.command = home_;
   bus_.actual = home_;
   bus_.actual_velocity.setZero();
@@ -72,28 +73,41 @@ void TableServoTask::publish() noexcept {
 
 rt::Status TableServoTask::start(const rt::CycleTime&) noexcept {
   servo_.reset(bus_.command);
+  command_rate_.setZero();
+  stop_ramp_ = SafeStopRamp{};
   publish();
   return rt::Status::kOk;
 }
 
 rt::Status TableServoTask::step(const rt::CycleTime&) noexcept {
+  const plant::Pose6 previous = servo_.last_command();
   if (servo_.step(bus_.command) != rt::Status::kOk) {
     fault_.set("%s", servo_.fault_reason());
     publish();
     return rt::Status::kFault;
   }
+  command_rate_ = (bus_.command - previous) / period_s_;
   publish();
   max_lag_m_ = std::max(max_lag_m_, (bus_.command.head<3>() - bus_.actual.head<3>()).norm());
   return rt::Status::kOk;
 }
 
-rt::StopProgress TableServoTask::stopping_step(const rt::CycleTime&) noexcept {
+rt::StopProgress TableServoTask::stopping_step(const rt::CycleTime& time) noexcept {
   if (servo_.faulted()) return rt::StopProgress::kDone;  // the drives are off; nothing to hold
-  bus_.command = servo_.last_command();
-  if (servo_.step(bus_.command) != rt::Status::kOk) return rt::StopProgress::kDone;
+  if (!stop_ramp_.active()) stop_ramp_.begin(command_rate_);
+  // The velocity is linear over the period: the pose advances by its mean times the period.
+  const plant::Vector6 rate_before = stop_ramp_.velocity();
+  const plant::Vector6& rate_after = stop_ramp_.advance(time.period_s);
+  bus_.command = servo_.last_command() + (0.5 * time.period_s) * (rate_before + rate_after);
+  if (servo_.step(bus_.command) != rt::Status::kOk) {
+    fault_.set("%s", servo_.fault_reason());
+    publish();
+    return rt::StopProgress::kDone;  // faulted on the way: the drives are off
+  }
   publish();
-  return bus_.actual_velocity.norm() < 1e-5 ? rt::StopProgress::kDone
-                                            : rt::StopProgress::kInProgress;
+  return stop_ramp_.finished() && bus_.actual_velocity.norm() < 1e-5
+             ? rt::StopProgress::kDone
+             : rt::StopProgress::kInProgress;
 }
 
 void TableServoTask::report(rt::Metrics& metrics) const {

@@ -10,6 +10,7 @@
 // orientation is the identity (the grip frame is aligned with the payload frame at the start).
 #include "control/dtc/delay_compensation.h"
 #include "control/payload/payload_dynamics.h"
+#include "hil/space/safe_stop_ramp.h"
 #include "plant/rig/table_servo.h"
 #include "rt/core/task.h"
 
@@ -39,6 +40,7 @@ class TableCommandTask final : public rt::Task {
   // that starts moving, with compensation on, is commanded v*tau ahead at once).
   rt::Status start(const rt::CycleTime& time) noexcept override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
+  // Safe stop: writes no command; TableServoTask ramps the tables down from their last one.
   rt::StopProgress stopping_step(const rt::CycleTime& time) noexcept override;
 
  private:
@@ -60,7 +62,10 @@ class TableServoTask final : public rt::Task {
   // task's start(), else the home pose). Must come after the commanding task.
   rt::Status start(const rt::CycleTime& time) noexcept override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
-  // Safe stop: hold the last command until the tables are at rest.
+  // Safe stop: the command rate of the last cycle ramps to zero over kSafeStopRamp_s (the tables
+  // coast to a stop along their path, never a held pose, which would be a velocity step); done
+  // when the ramp is over and the tables are at rest, or at once when the servo has faulted
+  // (its drives are off). A workspace or speed limit reached on the way faults as always.
   rt::StopProgress stopping_step(const rt::CycleTime& time) noexcept override;
   void report(rt::Metrics& metrics) const override;
   [[nodiscard]] const plant::TableServo& servo() const noexcept { return servo_; }
@@ -71,6 +76,9 @@ class TableServoTask final : public rt::Task {
   TableBus& bus_;
   plant::Pose6 home_;
   plant::TableServo servo_;
+  double period_s_{};
+  plant::Vector6 command_rate_{plant::Vector6::Zero()};  // d/dt of the last accepted command
+  SafeStopRamp stop_ramp_;
   double* command_[6]{};
   double* actual_[6]{};
   double max_lag_m_{};  // max |command - actual| translation over the run

@@ -8,24 +8,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hil/space/layered_reader.h"
+
 namespace moth::hil {
 namespace {
 
 using config::Range;
-
-// Reads `file:` (if present) as a document and applies `read` to its root, then to `map`.
-template <class Model, class Read>
-void read_layered(config::Map& map, const config::Document& doc, Model& model, Read read) {
-  if (map.has("file")) {
-    const std::string path = doc.resolve(map.string("file"));
-    config::Document sub = config::Document::load(path);
-    config::Map root = sub.root();
-    read(root, sub, model);
-    root.done();
-    sub.throw_if_errors();
-  }
-  read(map, doc, model);
-}
 
 void read_payload_keys(config::Map& map, const config::Document&, control::PayloadModel& model) {
   (void)map.string_or("name", "");

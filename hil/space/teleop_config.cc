@@ -6,25 +6,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hil/space/layered_reader.h"
+
 namespace moth::hil {
 namespace {
 
 using config::Range;
 using Vector6 = control::Vector6;
-
-// Reads `file:` (if present) as a document and applies `read` to its root, then to `map`.
-template <class Model, class Read>
-void read_layered(config::Map& map, const config::Document& doc, Model& model, Read read) {
-  if (map.has("file")) {
-    const std::string path = doc.resolve(map.string("file"));
-    config::Document sub = config::Document::load(path);
-    config::Map root = sub.root();
-    read(root, model);
-    root.done();
-    sub.throw_if_errors();
-  }
-  read(map, model);
-}
 
 void read_vector6(config::Map& map, const std::string& key, Vector6& v, Range range) {
   if (!map.has(key)) return;
@@ -43,7 +31,7 @@ struct Gains {
   double delay_s{};
 };
 
-void read_gain_keys(config::Map& map, Gains& g) {
+void read_gain_keys(config::Map& map, const config::Document&, Gains& g) {
   (void)map.string_or("name", "");
   (void)map.string_or("source", "");
   const Range nn = Range::non_negative();
@@ -61,7 +49,7 @@ struct RigKeys {
   plant::SlaveRigModel model;
 };
 
-void read_rig_keys(config::Map& map, RigKeys& r) {
+void read_rig_keys(config::Map& map, const config::Document&, RigKeys& r) {
   (void)map.string_or("name", "");
   plant::SlaveRigModel& m = r.model;
   if (auto arm = map.map_if("slave_arm")) {

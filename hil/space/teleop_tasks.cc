@@ -178,13 +178,22 @@ rt::Status SlaveRigTask::step(const rt::CycleTime&) noexcept {
   return s;
 }
 
-rt::StopProgress SlaveRigTask::stopping_step(const rt::CycleTime&) noexcept {
-  if (rig_.step(Vector6::Zero(), tables_.actual, tables_.actual_velocity) != rt::Status::kOk) {
-    return rt::StopProgress::kDone;  // a faulted part is off; nothing more to bring to rest
-  }
+rt::Status SlaveRigTask::start(const rt::CycleTime&) noexcept {
+  stop_ramp_ = SafeStopRamp{};
+  return rt::Status::kOk;
+}
+
+rt::StopProgress SlaveRigTask::stopping_step(const rt::CycleTime& time) noexcept {
+  if (rig_.arm().faulted()) return rt::StopProgress::kDone;  // the arm's drive is off
+  if (!stop_ramp_.active()) stop_ramp_.begin(bus_.law.velocity_command_mps);
+  bus_.law.velocity_command_mps = stop_ramp_.advance(time.period_s);
+  // The sensor may stay overloaded (that may be why we stop); the arm is brought to rest anyway.
+  (void)rig_.step(bus_.law.velocity_command_mps, tables_.actual, tables_.actual_velocity);
   publish();
-  return rig_.arm().velocity().norm() < 1e-6 ? rt::StopProgress::kDone
-                                             : rt::StopProgress::kInProgress;
+  if (rig_.arm().faulted()) return rt::StopProgress::kDone;
+  return stop_ramp_.finished() && rig_.arm().velocity().norm() < 1e-6
+             ? rt::StopProgress::kDone
+             : rt::StopProgress::kInProgress;
 }
 
 // ----------------------------------------------------------------------------- metrics

@@ -20,6 +20,7 @@
 #include "control/teleop/operator_script.h"
 #include "control/teleop/slave_arm_law.h"
 #include "hil/space/rig_tasks.h"
+#include "hil/space/safe_stop_ramp.h"
 #include "hil/space/teleop_config.h"
 #include "plant/rig/slave_rig.h"
 #include "rt/core/task.h"
@@ -135,7 +136,11 @@ class SlaveRigTask final : public rt::Task {
   [[nodiscard]] const char* name() const noexcept override { return "slave_rig"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
-  // Safe stop: the arm is commanded to rest; done when it is.
+  rt::Status start(const rt::CycleTime& time) noexcept override;
+  // Safe stop: the arm's last velocity command ramps to zero over kSafeStopRamp_s (as the tables
+  // do, so the grip spring stays relaxed), written to bus.law as what the arm is commanded; done
+  // when the ramp is over and the arm is at rest, or at once when the arm has faulted (its drive
+  // is off). An F/T overload does not end the ramp: the arm still has to be brought to rest.
   rt::StopProgress stopping_step(const rt::CycleTime& time) noexcept override;
 
  private:
@@ -144,6 +149,7 @@ class SlaveRigTask final : public rt::Task {
   const TableBus& tables_;
   TeleopBus& bus_;
   plant::SlaveRig rig_;
+  SafeStopRamp stop_ramp_;
   double* x_s_[6]{};
   double* v_s_[3]{};
   double* f_s_[6]{};

@@ -5,13 +5,15 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace moth::hil::space_test {
 
 inline const std::string kConfig = std::string(MOTH_SOURCE_DIR) + "/config";
 
 inline std::string temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / "moth-dtc-space-test";
+  const auto dir = std::filesystem::temp_directory_path() / "moth-space-test";
   std::filesystem::create_directories(dir);
   return dir.string();
 }
@@ -30,14 +32,13 @@ inline void replace_all(std::string& text, const std::string& from, const std::s
   }
 }
 
-// The shipped scenario `name` with "../rig/" and "../payloads/" made absolute, then `edits`
-// applied in order, written to the temp folder as `out_name`.
+// The shipped scenario `name` with its "../" paths made absolute, then `edits` applied in order,
+// written to the temp folder as `out_name` (unique per test: ctest runs tests in parallel).
 inline std::string scenario_copy(
     const std::string& name, const std::string& out_name,
     const std::vector<std::pair<std::string, std::string>>& edits = {}) {
   std::string text = read_text(kConfig + "/scenarios/" + name);
-  replace_all(text, "../rig/", kConfig + "/rig/");
-  replace_all(text, "../payloads/", kConfig + "/payloads/");
+  replace_all(text, "../", kConfig + "/");
   for (const auto& [from, to] : edits) replace_all(text, from, to);
   const std::string path = temp_dir() + "/" + out_name;
   std::ofstream(path) << text;

@@ -5,8 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "hil/space/safe_stop_ramp.h"
 #include "rt/core/state_machine.h"
 #include "teleop_test_util.h"
 
@@ -115,6 +117,49 @@ TEST(SpaceHil, WithoutDelayCompensationTheStiffUnmitigatedLoopGainsEnergy) {
                                "compensation: {mode: off}"}}));
   EXPECT_EQ(run.result.state, rt::State::kFault);
   EXPECT_THAT(run.result.fault, ::testing::HasSubstr("F/T sensor overload"));
+  // The fault path and the safe stop after it stay on the RT rules too.
+  EXPECT_TRUE(run.result.allocation_guard_active);
+  EXPECT_EQ(run.result.rt_allocations, 0u);
+}
+
+TEST(SpaceHil, SafeStopInMotionRampsTheArmAndTablesToRest) {
+  // hils1 cut at 6 s, while the 4500 kg payload is still being pulled at ~8.5 mm/s: the safe
+  // stop must bring the arm and the tables to rest without a jump in their commands.
+  const double stop_s = 6.0;
+  const double dt_s = 0.001;
+  const RunOutcome run = run_file(scenario_copy("hils1.yaml", "hils1-stop-in-motion.yaml",
+                                                {{"duration_s: 30", "duration_s: 6"}}),
+                                  /*keep_rows=*/true);
+  expect_clean(run);  // also: the stop finished inside safe_stop_timeout_s
+  const std::vector<double> v_s = run.column("v_s_x_mps");
+  const std::vector<double> cmd = run.column("table_cmd_x_m");
+  const std::vector<double> table = run.column("table_x_m");
+  std::size_t first = 0;
+  while (first < run.rows.size() && run.rows[first].time_s < stop_s - 1e-9) ++first;
+  ASSERT_GT(first, 2u);
+  const double v0 = std::abs(v_s[first - 1]);
+  ASSERT_GT(v0, 5e-3);  // really in motion when the stop began
+  // The ramp needs kSafeStopRamp_s; the servos' few-ms lags come after it.
+  EXPECT_GE(run.rows.size() - first, static_cast<std::size_t>(kSafeStopRamp_s / dt_s));
+
+  // Arm: the ramp's slope v0 dt / T_ramp per cycle (1.7e-5 m/s), plus the velocity lag catching
+  // up with the last law command: its F/T-noise part K_s * 0.03 N = 2e-5 m/s enters at
+  // 1 - exp(-dt/T_arm) = 9.5 % per cycle, ~2e-6 m/s. 3x the slope bounds both, and is 16x below
+  // the ~0.1 v0 of a command dropped to zero at once.
+  // Tables: the command's second difference is the ramp's v0 dt^2 / T_ramp (1.7e-8 m); a held
+  // pose would give v0 dt (8.5e-6 m) in one cycle.
+  double max_dv = 0.0;
+  double max_d2x = 0.0;
+  for (std::size_t k = first; k < run.rows.size(); ++k) {
+    max_dv = std::max(max_dv, std::abs(v_s[k] - v_s[k - 1]));
+    max_d2x = std::max(max_d2x, std::abs(cmd[k] - 2 * cmd[k - 1] + cmd[k - 2]));
+  }
+  EXPECT_LT(max_dv, 3.0 * v0 * dt_s / kSafeStopRamp_s);
+  EXPECT_LT(max_d2x, 3.0 * v0 * dt_s * dt_s / kSafeStopRamp_s);
+  // At rest at the end (the tasks' own "done" thresholds).
+  const std::size_t last = run.rows.size() - 1;
+  EXPECT_LT(std::abs(v_s[last]), 1e-6);
+  EXPECT_LT(std::abs(table[last] - table[last - 1]) / dt_s, 1e-5);
 }
 
 }  // namespace

@@ -265,5 +265,21 @@ TEST(TableServo, StepDoesNotAllocate) {
   EXPECT_FALSE(servo.faulted()) << servo.fault_reason();
 }
 
+TEST(TableServo, FaultPathDoesNotAllocate) {
+  // The error path runs exactly when timing is worst (STYLE.md): formatting the reason into the
+  // fixed fault text must not touch the heap either.
+  TableServo servo;
+  servo.configure(rig_model(), kDt);
+  Pose6 command = Pose6::Zero();
+  command(2) = 10.0;  // far outside the HEXA's z workspace
+  rt::AllocationCounter counter;
+  const rt::Status first = servo.step(command);
+  const rt::Status latched = servo.step(Pose6::Zero());
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(first, rt::Status::kFault);
+  EXPECT_EQ(latched, rt::Status::kFault);
+  EXPECT_NE(std::string(servo.fault_reason()).find("outside the workspace"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace moth::plant
