@@ -1,0 +1,101 @@
+#pragma once
+// Shared by the control/rbd tests: the models every oracle runs on, random states, and
+// finite-difference helpers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "control/rbd/configuration.h"
+#include "control/rbd/data.h"
+#include "control/rbd/model.h"
+#include "control/rbd/urdf_loader.h"
+
+namespace moth::control::rbd::testing {
+
+inline std::string test_urdf(const std::string& name) {
+  return std::string(MOTH_SOURCE_DIR) + "/tests/control/rbd/urdf/" + name + ".urdf";
+}
+
+inline std::string robot_urdf(const std::string& name) {
+  return std::string(MOTH_SOURCE_DIR) + "/config/robots/" + name + ".urdf";
+}
+
+// The hand-written test shapes and the humanoids (authored separately in config/robots/).
+inline std::vector<std::string> all_model_paths() {
+  return {test_urdf("pendulum"), test_urdf("double_pendulum"), test_urdf("branched"),
+          test_urdf("chain"),    robot_urdf("hrp2"),           robot_urdf("hrp2a")};
+}
+
+inline std::string model_label(const ::testing::TestParamInfo<std::string>& info) {
+  return std::filesystem::path(info.param).stem().string();
+}
+
+// Loads the parameter's model, or skips when a humanoid file is not there.
+class ModelTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(GetParam())) {
+      GTEST_SKIP() << GetParam() << " is absent (config/robots/ is authored separately)";
+    }
+    model_ = load_urdf_file(GetParam());
+  }
+  Model model_;
+};
+
+// The frames where the tests weld virtual masses: the soles and hands of the humanoids, else
+// the link frame of every leaf body (support = first, target = last, or the root if alone).
+inline std::vector<int> end_frames(const Model& model) {
+  std::vector<int> frames;
+  for (const char* name : {"r_sole", "l_sole", "r_hand", "l_hand"}) {
+    if (frame_index(model, name) >= 0) frames.push_back(frame_index(model, name));
+  }
+  if (!frames.empty()) return frames;
+  for (int b = 1; b < model.nbodies; ++b) {
+    if (model.subtree_end[static_cast<std::size_t>(b)] == b + 1) {
+      frames.push_back(model.body_link_frame[static_cast<std::size_t>(b)]);
+    }
+  }
+  return frames;
+}
+
+// Joint positions uniform in their limits (continuous: +-pi); a random base pose.
+inline Eigen::VectorXd random_configuration(const Model& model, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd q(model.nq);
+  for (int k = 0; k < 3; ++k) q[k] = unit(rng);
+  Eigen::Vector4d quat(unit(rng), unit(rng), unit(rng), unit(rng));
+  q.segment<4>(3) = quat.normalized();
+  for (int j = 0; j < model.njoints; ++j) {
+    const JointLimits& lim = model.limits[static_cast<std::size_t>(j)];
+    const double lo = std::isfinite(lim.lower) ? lim.lower : -M_PI;
+    const double hi = std::isfinite(lim.upper) ? lim.upper : M_PI;
+    q[7 + j] = 0.5 * (lo + hi) + 0.5 * (hi - lo) * unit(rng);
+  }
+  return q;
+}
+
+inline Eigen::VectorXd random_vector(int n, double scale, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd x(n);
+  for (int k = 0; k < n; ++k) x[k] = scale * unit(rng);
+  return x;
+}
+
+// The rotation vector of R (log map), for orientation differences.
+inline Vector3 log3(const Matrix3& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+inline Eigen::VectorXd integrated(const Model& model, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& v, double dt) {
+  Eigen::VectorXd out(model.nq);
+  integrate(model, q, v, dt, out);
+  return out;
+}
+
+}  // namespace moth::control::rbd::testing
