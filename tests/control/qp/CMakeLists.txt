@@ -1,0 +1,11 @@
+# Tests of control/qp. The KKT sweep also runs ten times larger under the `slow` label.
+moth_add_test(control_qp_known_optimum_test SOURCES known_optimum_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_kkt_sweep_test SOURCES kkt_sweep_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_reference_test SOURCES reference_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_warm_start_test SOURCES warm_start_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_failure_test SOURCES failure_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_structured_hessian_test SOURCES structured_hessian_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_alloc_test SOURCES alloc_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_instance_io_test SOURCES instance_io_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_kkt_sweep_slow_test SOURCES kkt_sweep_test.cc LIBS moth_control_qp LABELS slow)
+target_compile_definitions(control_qp_kkt_sweep_slow_test PRIVATE QP_SWEEP_SCALE=10)
