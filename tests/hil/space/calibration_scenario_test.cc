@@ -44,6 +44,10 @@ TEST(TableCalibrationScenario, IdentifiesEachTablesDelayWithinFivePercent) {
   EXPECT_NEAR(hexa, hexa_true, 0.05 * hexa_true);
   EXPECT_NEAR(xy, xy_true, 0.01 * xy_true);
   EXPECT_NEAR(hexa, hexa_true, 0.01 * hexa_true);
+  // Regression guards on the README's figures (7.5722 ms, 3.0004 ms): the fit's error against
+  // the truth is the figure that matters, so guard it to 0.005 percentage points.
+  EXPECT_NEAR(out.metrics.at("delay_error_percent"), 100 * (0.0075722 - xy_true) / xy_true, 0.005);
+  EXPECT_NEAR(out.metrics.at("hexa_delay_error_percent"), 100 * (0.0030004 - 0.003) / 0.003, 0.005);
 
   // Written where the HIL scenarios read it, with the same numbers.
   const TableDelayRecord record = read_table_delay_file(out_file);

@@ -50,6 +50,8 @@ TEST(CorScenario, UncompensatedMatchesTheDelayTheory) {
   // terms and the second-order servo's extra phase give ~0.5 %).
   EXPECT_NEAR(r.cor, r.predicted, 0.02 * r.predicted);
   EXPECT_GT(r.cor, 1.2);  // the delay really injects energy
+  // Regression guard on the README's figure (1.2500), 1 %.
+  EXPECT_NEAR(r.cor, 1.2500, 0.01 * 1.2500);
 }
 
 TEST(CorScenario, CompensatedIsWithinOnePercentOfIdeal) {
@@ -59,6 +61,10 @@ TEST(CorScenario, CompensatedIsWithinOnePercentOfIdeal) {
               100 * (r.cor - r.ideal));
   EXPECT_EQ(r.contacts, 1.0);
   EXPECT_NEAR(r.cor, r.ideal, 0.01 * r.ideal);
+  // Regression guard on the README's figure (0.9993): its distance from 1 is the compensation's
+  // residual, so guard that to 1 % of the README's 0.07 % plus its rounding (±0.00005).
+  EXPECT_NEAR(r.cor, 0.9993, 0.01 * 0.9993);
+  EXPECT_NEAR(1.0 - r.cor, 1.0 - 0.99931, 0.00005 + 0.01 * (1.0 - 0.99931));
 }
 
 TEST(CorScenario, DesignCheckThreeMillisecondsGives1093) {

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "hil/space/safe_stop_ramp.h"
 #include "rt/core/state_machine.h"
@@ -27,6 +29,16 @@ void expect_clean(const RunOutcome& run) {
   EXPECT_EQ(run.result.rt_allocations, 0u);
 }
 
+// Regression guard on a figure the README's scenario table publishes: within 1 % of it. The
+// criteria of the issues (the limits) are asserted beside it; this catches a drift that still
+// meets them, so the README never goes stale silently. Stepped runs are deterministic, so the
+// only spread is the README's rounding (figures are printed to 4-5 significant digits).
+void expect_readme_figure(const RunOutcome& run, const char* metric, double readme_value) {
+  EXPECT_NEAR(run.metrics.at(metric), readme_value, 0.01 * std::abs(readme_value))
+      << metric << ": the README's scenario table says " << readme_value
+      << "; re-measure and update it if the change is intended";
+}
+
 TEST(SpaceHil, HilsValidityImpulseEqualsTheRequiredMomentum) {
   // §2.4.1: 3000 kg from 0 to 0.01 m/s needs m dv = 30 Ns. The HIL payload integrates the
   // measured force, so over a window long enough for it to reach v_s,r the impulse must match
@@ -42,6 +54,7 @@ TEST(SpaceHil, HilsValidityImpulseEqualsTheRequiredMomentum) {
   // The payload's own momentum change is the impulse it was given (exact integrator).
   EXPECT_NEAR(run.metrics.at("payload_momentum_change_Ns"), run.metrics.at("impulse_measured_Ns"),
               1e-6);
+  expect_readme_figure(run, "impulse_measured_Ns", 29.9995);
 }
 
 TEST(SpaceHil, ForceFeedbackLowersTheMaximumForceAndTheMse) {
@@ -57,9 +70,13 @@ TEST(SpaceHil, ForceFeedbackLowersTheMaximumForceAndTheMse) {
   // (a stiff grip reaches it, the compliant one slightly less; noise adds < 0.2 N).
   EXPECT_LT(on.metrics.at("max_force_N"), 14.0 + 0.2);
   EXPECT_GT(on.metrics.at("max_force_N"), 10.0);
+  expect_readme_figure(on, "max_force_N", 12.150);
+  expect_readme_figure(on, "force_mse_N2", 0.9838);
+  expect_readme_figure(off, "max_force_N", 47.700);
+  expect_readme_figure(off, "force_mse_N2", 59.049);
 }
 
-void expect_hils1(const char* file) {
+void expect_hils1(const char* file, double readme_error_m) {
   // §2.5.2-2.5.3, no delay: the virtual arm must follow the slave within 0.5 mm (the issue).
   // The mean force is reproduced: both arms give their payloads the same momentum, so the mean
   // of f_s - f_vir is the difference of final momenta over the run (< 0.05 N), and the mean
@@ -70,11 +87,16 @@ void expect_hils1(const char* file) {
   EXPECT_LE(run.metrics.at("max_position_error_m"), 0.5e-3);
   EXPECT_LT(std::abs(run.metrics.at("mean_force_bias_N")), 0.05);
   EXPECT_LT(run.metrics.at("mean_force_error_N"), 0.2);
+  expect_readme_figure(run, "max_position_error_m", readme_error_m);
 }
 
-TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm4500kg) { expect_hils1("hils1.yaml"); }
-TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm3000kg) { expect_hils1("hils1-3000kg.yaml"); }
-TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm6000kg) { expect_hils1("hils1-6000kg.yaml"); }
+TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm4500kg) { expect_hils1("hils1.yaml", 0.2819e-3); }
+TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm3000kg) {
+  expect_hils1("hils1-3000kg.yaml", 0.2687e-3);
+}
+TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm6000kg) {
+  expect_hils1("hils1-6000kg.yaml", 0.2994e-3);
+}
 
 TEST(SpaceHil, Hils2PredictsTheSlaveThroughAFiveSecondDelay) {
   // §2.5.4-2.5.5: max force about 28 N (the scripted operator is shaped for it; 15 % band), and
@@ -83,6 +105,8 @@ TEST(SpaceHil, Hils2PredictsTheSlaveThroughAFiveSecondDelay) {
   expect_clean(run);
   EXPECT_LE(run.metrics.at("max_position_error_m"), 2e-3);
   EXPECT_NEAR(run.metrics.at("max_force_N"), 28.0, 0.15 * 28.0);
+  expect_readme_figure(run, "max_force_N", 27.875);
+  expect_readme_figure(run, "max_position_error_m", 0.4804e-3);
 
   // The delay line is exact to the sample: the slave's reference starts 5000 cycles after the
   // operator's push, and the downlink shows the slave on earth 5000 cycles after it moved.
@@ -103,6 +127,27 @@ TEST(SpaceHil, Hils2PredictsTheSlaveThroughAFiveSecondDelay) {
     // The earth task logs the downlink of the previous cycle.
     ASSERT_EQ(x_s_earth[k], x_s[k - 5001]) << "cycle " << k;
   }
+}
+
+TEST(SpaceHil, Hils2SteppedRunsAreBitForBitIdentical) {
+  // The README promises that stepped runs are reproducible bit for bit. hils2 has seeded F/T and
+  // encoder noise, a 5 s delay line and the compensation, so it exercises every source of state:
+  // two runs from the same file must write byte-identical log.csv files.
+  std::string logs[2];
+  for (int i = 0; i < 2; ++i) {
+    const std::string dir = space_test::temp_dir() + "/hils2-bits-" + std::to_string(i);
+    std::filesystem::remove_all(dir);
+    Scenario scenario = load_scenario(shipped("hils2.yaml"));
+    RunOptions options;
+    options.clock = rt::ClockKind::kStepped;
+    options.out_dir = dir;
+    const RunOutcome run = run_scenario(scenario, options);
+    expect_clean(run);
+    logs[i] = space_test::read_text(dir + "/log.csv");
+  }
+  // 40 s at 1 kHz: one header plus one line per cycle, so an empty or truncated log fails too.
+  ASSERT_GT(std::count(logs[0].begin(), logs[0].end(), '\n'), 40000);
+  EXPECT_TRUE(logs[0] == logs[1]) << "the two stepped runs of hils2 wrote different log.csv";
 }
 
 TEST(SpaceHil, WithoutDelayCompensationTheStiffUnmitigatedLoopGainsEnergy) {
