@@ -1,5 +1,6 @@
 # Tests mirror the source tree. Every folder below tests/ with a CMakeLists.txt is added, so a
-# new subsystem's tests never touch a shared list. Labels: unit, integration, vcan, slow.
+# new subsystem's tests never touch a shared list. Labels: unit, integration, vcan, slow, and
+# threaded (the test starts threads of its own or runs the executive: the ThreadSanitizer job).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -13,6 +14,14 @@ function(moth_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} moth_rt_core GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE MOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MOTH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # One build target per label (moth_tests_unit, moth_tests_threaded, ...), so a sanitizer job
+  # builds only the test programs it runs (tools/sanitize).
+  foreach(_label IN LISTS ARG_LABELS)
+    if(NOT TARGET moth_tests_${_label})
+      add_custom_target(moth_tests_${_label})
+    endif()
+    add_dependencies(moth_tests_${_label} ${name})
+  endforeach()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}

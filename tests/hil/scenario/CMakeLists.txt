@@ -1,1 +1,1 @@
-moth_add_test(hil_scenario_test SOURCES scenario_test.cc LIBS moth_hil_catalog LABELS unit)
+moth_add_test(hil_scenario_test SOURCES scenario_test.cc LIBS moth_hil_catalog LABELS unit threaded)
