@@ -1,9 +1,10 @@
 # control: teleoperation laws, delay line, delay-time compensation, rbd, qp, humanoid QP.
 # Subsystems: moth_subsystem(control <sub> DEPS ...), one line each.
+moth_subsystem(control math DEPS Eigen3::Eigen)
 moth_subsystem(control qp DEPS moth_rt_core Eigen3::Eigen)
-moth_subsystem(control payload DEPS moth_rt_core Eigen3::Eigen)
-moth_subsystem(control dtc DEPS moth_control_payload)
+moth_subsystem(control payload DEPS moth_rt_core Eigen3::Eigen moth_control_math)
+moth_subsystem(control dtc DEPS moth_control_math moth_control_payload)
 moth_subsystem(control delay DEPS moth_rt_core Eigen3::Eigen)
-moth_subsystem(control teleop DEPS moth_rt_core Eigen3::Eigen moth_control_payload)
-moth_subsystem(control rbd DEPS moth_rt_core Eigen3::Eigen urdfdom::urdfdom_model)
-moth_layer(control DEPS moth_drivers)
+moth_subsystem(control teleop DEPS moth_rt_core Eigen3::Eigen moth_control_math moth_control_payload)
+moth_subsystem(control rbd DEPS moth_rt_core Eigen3::Eigen moth_control_math urdfdom::urdfdom_model)
+moth_layer(control)

@@ -5,7 +5,7 @@
 xy_table:
   response:
     # 2 cycles at 1 kHz: the command goes out in cycle k, the drive latches it at SYNC k+1, and
-    # the encoder position that answers SYNC k+1 is read in cycle k+2 (DESIGN.md, "The cycle").
+    # the encoder position that answers SYNC k+1 is read in cycle k+2 (rt/README.md, "The cycle").
     transport_delay_s: 0.002
     # Heavy ball-screw stage carrying the HEXA: position loop ~40 Hz, damping 0.7.
     dynamics: second_order
@@ -19,7 +19,8 @@ hexa_table:
   response:
     transport_delay_s: 0.002          # same CAN cycle as the X-Y table
     # Light platform: ~160 Hz position bandwidth, a 1 ms first-order lag. Effective delay
-    # 3 ms, the figure of the CoR check in DESIGN.md (published CoR 1.0928 at 3 ms).
+    # 3 ms, the figure of the CoR check in control/dtc/README.md ("Table response delay and the
+    # CoR": published CoR 1.0928 at 3 ms).
     dynamics: first_order
     time_constant_s: 0.001
   # [x y z roll pitch yaw] about its home on the X-Y carriage (m, rad): a mid-size hexapod

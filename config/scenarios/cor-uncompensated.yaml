@@ -1,10 +1,10 @@
 # Coefficient of restitution through the tables, no delay-time compensation.
 #   moth run config/scenarios/cor-uncompensated.yaml --clock stepped --out DIR
-# A 300 kg payload (DESIGN.md's check) is thrown at 0.05 m/s along x against an undamped spring
-# of 3 Hz natural frequency. The spring pushes on the grip where the X-Y table actually is, so
-# the force lags the payload by the table's response delay tau (7.57 ms with
-# config/rig/tables.yaml): theory CoR = exp(pi*wn*tau/2) = 1.251 (metric cor_predicted);
-# cor_ideal = 1 (no delay). The measured cor must match cor_predicted.
+# A 300 kg payload (the CoR check of control/dtc/README.md, "Table response delay and the CoR") is
+# thrown at 0.05 m/s along x against an undamped spring of 3 Hz natural frequency. The spring pushes
+# on the grip where the X-Y table actually is, so the force lags the payload by the table's response
+# delay tau (7.57 ms with config/rig/tables.yaml): theory CoR = exp(pi*wn*tau/2) = 1.251 (metric
+# cor_predicted); cor_ideal = 1 (no delay). The measured cor must match cor_predicted.
 name: cor-uncompensated
 kind: cor_collision
 description: payload thrown at an undamped 3 Hz contact through the delayed tables, no compensation
@@ -13,7 +13,7 @@ executive:
   period_s: 0.001
   clock: stepped
 payload:
-  mass_kg: 300            # DESIGN.md: m = 300 kg, 3 Hz contact
+  mass_kg: 300            # the CoR check: m = 300 kg, 3 Hz contact (control/dtc/README.md)
   # Inertia: not used by a straight throw; scaled from thesis Table 2.1 (I/m = 0.01494 m^2).
   inertia_kgm2: [4.482, 4.560, 4.566]
 tables: {file: ../rig/tables.yaml}

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::control {
 namespace {

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/math/pose6.h"
+
 namespace moth::control {
 namespace {
 
@@ -122,6 +124,20 @@ Eigen::Vector3d angular_momentum_W_Nms(const PayloadModel& model,
 
 Eigen::Vector3d angular_velocity_W_radps(const PayloadState& state) noexcept {
   return state.quat_WB * state.w_WB_B_radps;
+}
+
+Pose6 pose6_of(const PayloadState& state) noexcept {
+  Pose6 x;
+  x.head<3>() = state.p_WB_m;
+  x.tail<3>() = rpy_of(state.quat_WB);
+  return x;
+}
+
+Twist6 twist6_of(const PayloadState& state) noexcept {
+  Twist6 v;
+  v.head<3>() = state.v_WB_W_mps;
+  v.tail<3>() = angular_velocity_W_radps(state);
+  return v;
 }
 
 }  // namespace moth::control

@@ -23,11 +23,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace moth::control {
+#include "control/math/vector6.h"
 
-using Vector6 = Eigen::Matrix<double, 6, 1>;
-// [x y z roll pitch yaw] (m, rad); roll-pitch-yaw as R = Rz(yaw)*Ry(pitch)*Rx(roll).
-using Pose6 = Eigen::Matrix<double, 6, 1>;
+namespace moth::control {
 
 struct PayloadModel {  // immutable after configure
   double mass_kg{};
@@ -65,5 +63,10 @@ void step_payload(const PayloadModel& model, PayloadState& state, const Wrench& 
 [[nodiscard]] Eigen::Vector3d angular_momentum_W_Nms(const PayloadModel& model,
                                                      const PayloadState& state) noexcept;
 [[nodiscard]] Eigen::Vector3d angular_velocity_W_radps(const PayloadState& state) noexcept;
+
+// The state as x and v of thesis §2.3.2 (control/math/pose6.h): the pose of the body frame
+// [p_WB; roll pitch yaw], and the twist [v_WB_W; w_WB_W] (world frame).
+[[nodiscard]] Pose6 pose6_of(const PayloadState& state) noexcept;
+[[nodiscard]] Twist6 twist6_of(const PayloadState& state) noexcept;
 
 }  // namespace moth::control

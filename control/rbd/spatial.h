@@ -10,10 +10,12 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "control/math/vector6.h"
+
 namespace moth::control::rbd {
 
 using Vector3 = Eigen::Vector3d;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
+using control::Vector6;  // one definition, control/math/vector6.h
 using Matrix3 = Eigen::Matrix3d;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;

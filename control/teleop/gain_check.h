@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::control::detail {
 

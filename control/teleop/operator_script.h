@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::control {
 

@@ -1,11 +1,11 @@
 #pragma once
 // The 6-D pose difference x_a - x_b of thesis eq. 2.2 and 2.7, with the roll-pitch-yaw part
 // wrapped into (-pi, pi] so that a pose near yaw = pi and one near yaw = -pi are close, not 2*pi
-// apart. Poses are [x y z roll pitch yaw] (m, rad), as in control/payload/pose6.h.
+// apart. Poses are [x y z roll pitch yaw] (m, rad), as in control/math/pose6.h.
 #include <cmath>
 #include <numbers>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::control {
 

@@ -7,15 +7,15 @@
 //
 // f_m and x_vir come up from earth through the delay line, so the caller passes them already
 // delayed; f_s is the F/T wrench the arm applies to the grip (positive along the direction the
-// arm pulls, DESIGN.md "The HIL loop's signs"), in the world frame. B = B(phi_s) at the slave's
-// orientation, applied to the pose difference with its angles wrapped.
+// arm pulls, hil/space/README.md "The HIL loop's signs"), in the world frame. B = B(phi_s) at the
+// slave's orientation, applied to the pose difference with its angles wrapped.
 //
 // Gains are diagonal (6-vectors) and read from Table 2.2. Table 2.2 calls the coupling gain K_v;
 // it is this K_c (config/teleop/thesis-table-2.2.yaml says why).
 //
 // "Without force feedback" (§2.4.2) drops the -K_s f_s term only: the reference v_s,r = K_s G f_m
 // keeps its scale, so the same operator input asks for the same speed.
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::control {
 

@@ -5,16 +5,16 @@
 //   f_vir(t) = K_t B (x_vir(t - dt) - x_t(t - dt)) + D_t (v_vir - v_t(t - dt))
 //
 // Sign: f_vir is the wrench the virtual arm applies to the payload, the same convention as the
-// measured f_s (DESIGN.md "The HIL loop's signs"): positive when the arm is ahead of the payload
-// and pulls it. The thesis prints eq. 2.7 with a leading minus, i.e. the reaction on the arm;
-// with that sign eq. 2.5 (-K_s f_vir) and eq. 2.8 (M dv_t/dt = f_vir) would push the payload away
-// from the arm and the arm away from the payload, so the printed set cannot be used as is. x_t is
-// the pose of the payload's grip point: the spring is relaxed when x_vir = x_t.
+// measured f_s (hil/space/README.md "The HIL loop's signs"): positive when the arm is ahead of the
+// payload and pulls it. The thesis prints eq. 2.7 with a leading minus, i.e. the reaction on the
+// arm; with that sign eq. 2.5 (-K_s f_vir) and eq. 2.8 (M dv_t/dt = f_vir) would push the payload
+// away from the arm and the arm away from the payload, so the printed set cannot be used as is. x_t
+// is the pose of the payload's grip point: the spring is relaxed when x_vir = x_t.
 //
 // Which v_vir the damper sees is the virtual arm's business (virtual_arm.h: the current one,
 // solved together with eq. 2.5, because the explicit v_vir(t - dt) makes the 1 kHz loop unstable
 // with Table 2.2's gains).
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::control {
 

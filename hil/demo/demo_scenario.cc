@@ -17,12 +17,12 @@ struct DemoModel {
   double amplitude_m = 0.1;
   double frequency_hz = 0.5;
   double busy_us = 0.0;
-  double fault_at_s = -1.0;  // < 0: never
+  double fault_at_s = -1.0;      // < 0: never
   double rest_speed_mps = 1e-3;  // the safe stop is done below this speed
 };
 
 // Signals shared by the three tasks, written in task order each cycle.
-struct DemoBus {
+struct DemoChannel {
   double x_ref_m = 0.0;
   double v_ref_mps = 0.0;
   double force_N = 0.0;
@@ -32,7 +32,7 @@ struct DemoBus {
 
 class ReferenceTask final : public rt::Task {
  public:
-  ReferenceTask(const DemoModel& model, DemoBus& bus) : model_(model), bus_(bus) {}
+  ReferenceTask(const DemoModel& model, DemoChannel& channel) : model_(model), channel_(channel) {}
   const char* name() const noexcept override { return "reference"; }
   void configure(rt::TaskSetup& setup) override {
     x_ref_ = setup.signals.add("x_ref_m");
@@ -40,8 +40,8 @@ class ReferenceTask final : public rt::Task {
   }
   rt::Status step(const rt::CycleTime& t) noexcept override {
     const double w = 2.0 * std::numbers::pi * model_.frequency_hz;
-    bus_.x_ref_m = model_.amplitude_m * std::sin(w * t.time_s);
-    bus_.v_ref_mps = model_.amplitude_m * w * std::cos(w * t.time_s);
+    channel_.x_ref_m = model_.amplitude_m * std::sin(w * t.time_s);
+    channel_.v_ref_mps = model_.amplitude_m * w * std::cos(w * t.time_s);
     publish();
     return rt::Status::kOk;
   }
@@ -50,21 +50,21 @@ class ReferenceTask final : public rt::Task {
   rt::StopProgress stopping_step(const rt::CycleTime&) noexcept override {
     if (!holding_) {
       holding_ = true;
-      hold_m_ = bus_.x_m;
+      hold_m_ = channel_.x_m;
     }
-    bus_.x_ref_m = hold_m_;
-    bus_.v_ref_mps = 0.0;
+    channel_.x_ref_m = hold_m_;
+    channel_.v_ref_mps = 0.0;
     publish();
     return rt::StopProgress::kDone;
   }
 
  private:
   void publish() noexcept {
-    *x_ref_ = bus_.x_ref_m;
-    *v_ref_ = bus_.v_ref_mps;
+    *x_ref_ = channel_.x_ref_m;
+    *v_ref_ = channel_.v_ref_mps;
   }
   const DemoModel& model_;
-  DemoBus& bus_;
+  DemoChannel& channel_;
   double* x_ref_ = nullptr;
   double* v_ref_ = nullptr;
   bool holding_ = false;
@@ -73,7 +73,7 @@ class ReferenceTask final : public rt::Task {
 
 class ControllerTask final : public rt::Task {
  public:
-  ControllerTask(const DemoModel& model, DemoBus& bus) : model_(model), bus_(bus) {}
+  ControllerTask(const DemoModel& model, DemoChannel& channel) : model_(model), channel_(channel) {}
   const char* name() const noexcept override { return "controller"; }
   void configure(rt::TaskSetup& setup) override { force_ = setup.signals.add("force_N"); }
   rt::Status step(const rt::CycleTime& t) noexcept override {
@@ -92,22 +92,23 @@ class ControllerTask final : public rt::Task {
  private:
   void compute() noexcept {
     if (model_.busy_us > 0.0) {
-      const std::int64_t until = rt::monotonic_now_ns() + static_cast<std::int64_t>(model_.busy_us * 1e3);
+      const std::int64_t until =
+          rt::monotonic_now_ns() + static_cast<std::int64_t>(model_.busy_us * 1e3);
       while (rt::monotonic_now_ns() < until) {
       }
     }
-    bus_.force_N = model_.kp_N_per_m * (bus_.x_ref_m - bus_.x_m) +
-                   model_.kd_Ns_per_m * (bus_.v_ref_mps - bus_.v_mps);
-    *force_ = bus_.force_N;
+    channel_.force_N = model_.kp_N_per_m * (channel_.x_ref_m - channel_.x_m) +
+                       model_.kd_Ns_per_m * (channel_.v_ref_mps - channel_.v_mps);
+    *force_ = channel_.force_N;
   }
   const DemoModel& model_;
-  DemoBus& bus_;
+  DemoChannel& channel_;
   double* force_ = nullptr;
 };
 
 class PlantTask final : public rt::Task {
  public:
-  PlantTask(const DemoModel& model, DemoBus& bus) : model_(model), bus_(bus) {}
+  PlantTask(const DemoModel& model, DemoChannel& channel) : model_(model), channel_(channel) {}
   const char* name() const noexcept override { return "plant"; }
   void configure(rt::TaskSetup& setup) override {
     dt_s_ = setup.period_s;
@@ -117,7 +118,7 @@ class PlantTask final : public rt::Task {
   }
   rt::Status step(const rt::CycleTime&) noexcept override {
     integrate();
-    const double error = bus_.x_ref_m - bus_.x_m;
+    const double error = channel_.x_ref_m - channel_.x_m;
     sum_sq_error_ += error * error;
     max_abs_error_m_ = std::max(max_abs_error_m_, std::abs(error));
     ++samples_;
@@ -126,28 +127,29 @@ class PlantTask final : public rt::Task {
   rt::StopProgress stopping_step(const rt::CycleTime&) noexcept override {
     integrate();
     ++stopping_cycles_;
-    return std::abs(bus_.v_mps) < model_.rest_speed_mps ? rt::StopProgress::kDone
-                                                        : rt::StopProgress::kInProgress;
+    return std::abs(channel_.v_mps) < model_.rest_speed_mps ? rt::StopProgress::kDone
+                                                            : rt::StopProgress::kInProgress;
   }
   void report(rt::Metrics& metrics) const override {
-    metrics.set("tracking_rms_m", samples_ ? std::sqrt(sum_sq_error_ / static_cast<double>(samples_)) : 0.0);
+    metrics.set("tracking_rms_m",
+                samples_ ? std::sqrt(sum_sq_error_ / static_cast<double>(samples_)) : 0.0);
     metrics.set("tracking_max_error_m", max_abs_error_m_);
-    metrics.set("final_speed_mps", bus_.v_mps);
+    metrics.set("final_speed_mps", channel_.v_mps);
     metrics.set("safe_stop_s", static_cast<double>(stopping_cycles_) * dt_s_);
   }
 
  private:
   // Semi-implicit Euler: symplectic, so the undamped oscillator's energy does not drift.
   void integrate() noexcept {
-    const double a = (bus_.force_N - model_.damping_Ns_per_m * bus_.v_mps) / model_.mass_kg;
-    bus_.v_mps += a * dt_s_;
-    bus_.x_m += bus_.v_mps * dt_s_;
-    *x_ = bus_.x_m;
-    *v_ = bus_.v_mps;
-    *energy_ = 0.5 * model_.mass_kg * bus_.v_mps * bus_.v_mps;
+    const double a = (channel_.force_N - model_.damping_Ns_per_m * channel_.v_mps) / model_.mass_kg;
+    channel_.v_mps += a * dt_s_;
+    channel_.x_m += channel_.v_mps * dt_s_;
+    *x_ = channel_.x_m;
+    *v_ = channel_.v_mps;
+    *energy_ = 0.5 * model_.mass_kg * channel_.v_mps * channel_.v_mps;
   }
   const DemoModel& model_;
-  DemoBus& bus_;
+  DemoChannel& channel_;
   double dt_s_ = 0.001;
   double* x_ = nullptr;
   double* v_ = nullptr;
@@ -165,7 +167,8 @@ void build_demo_scenario(config::Map& root, const config::Document& /*doc*/, Sce
   auto model = std::make_shared<DemoModel>();
   if (auto p = root.map_if("plant")) {
     model->mass_kg = p->number_or("mass_kg", model->mass_kg, Range::positive());
-    model->damping_Ns_per_m = p->number_or("damping_Ns_per_m", model->damping_Ns_per_m, Range::non_negative());
+    model->damping_Ns_per_m =
+        p->number_or("damping_Ns_per_m", model->damping_Ns_per_m, Range::non_negative());
     p->done();
   }
   if (auto c = root.map_if("controller")) {
@@ -184,12 +187,12 @@ void build_demo_scenario(config::Map& root, const config::Document& /*doc*/, Sce
   }
   model->fault_at_s = root.number_or("fault_at_s", -1.0, Range::any());
 
-  auto bus = std::make_shared<DemoBus>();
-  out.tasks.push_back(std::make_unique<ReferenceTask>(*model, *bus));
-  out.tasks.push_back(std::make_unique<ControllerTask>(*model, *bus));
-  out.tasks.push_back(std::make_unique<PlantTask>(*model, *bus));
+  auto channel = std::make_shared<DemoChannel>();
+  out.tasks.push_back(std::make_unique<ReferenceTask>(*model, *channel));
+  out.tasks.push_back(std::make_unique<ControllerTask>(*model, *channel));
+  out.tasks.push_back(std::make_unique<PlantTask>(*model, *channel));
   out.shared.push_back(model);
-  out.shared.push_back(bus);
+  out.shared.push_back(channel);
 }
 
 }  // namespace moth::hil

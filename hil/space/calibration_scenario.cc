@@ -13,6 +13,7 @@
 // report() fits them (control/dtc/delay_identification.h).
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,8 +25,6 @@
 
 namespace moth::hil {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct CalibrationModel {
   plant::TableServoModel tables;
@@ -62,12 +61,12 @@ Excitation excitation_at(const CalibrationModel& m, double t, double period_s) {
   }
   if (e.axis < 0) return e;
   const double rate = (m.f_end_hz - m.f_start_hz) / m.sweep_s;
-  const double phase = 2 * kPi * (m.f_start_hz * local + 0.5 * rate * local * local);
+  const double phase = 2 * std::numbers::pi * (m.f_start_hz * local + 0.5 * rate * local * local);
   const double taper_s = 0.1 * m.sweep_s;
   double taper = 1.0;
-  if (local < taper_s) taper = 0.5 * (1 - std::cos(kPi * local / taper_s));
+  if (local < taper_s) taper = 0.5 * (1 - std::cos(std::numbers::pi * local / taper_s));
   if (local > m.sweep_s - taper_s)
-    taper = 0.5 * (1 - std::cos(kPi * (m.sweep_s - local) / taper_s));
+    taper = 0.5 * (1 - std::cos(std::numbers::pi * (m.sweep_s - local) / taper_s));
   e.offset_m = m.amplitude_m * taper * std::sin(phase);
   e.sample = std::lround(local / period_s);
   return e;
@@ -75,28 +74,33 @@ Excitation excitation_at(const CalibrationModel& m, double t, double period_s) {
 
 class ExcitationTask final : public rt::Task {
  public:
-  ExcitationTask(const CalibrationModel& model, TableBus& bus) : model_(model), bus_(bus) {}
+  ExcitationTask(const CalibrationModel& model, TableChannel& table_channel)
+      : model_(model), table_channel_(table_channel) {}
   const char* name() const noexcept override { return "excitation"; }
   void configure(rt::TaskSetup& setup) override { period_s_ = setup.period_s; }
   rt::Status step(const rt::CycleTime& time) noexcept override {
     // The command is for the end of this cycle (time + period), the servo's convention.
     const Excitation e = excitation_at(model_, time.time_s + period_s_, period_s_);
-    bus_.command.setZero();
-    if (e.axis >= 0) bus_.command(e.axis) = e.offset_m;
+    table_channel_.command_pose_in_rig.setZero();
+    if (e.axis >= 0) table_channel_.command_pose_in_rig(e.axis) = e.offset_m;
     return rt::Status::kOk;
   }
 
  private:
   const CalibrationModel& model_;
-  TableBus& bus_;
+  TableChannel& table_channel_;
   double period_s_{0.001};
 };
 
 class CalibrationRecorderTask final : public rt::Task {
  public:
-  CalibrationRecorderTask(const CalibrationModel& model, const TableBus& bus,
+  CalibrationRecorderTask(const CalibrationModel& model, const TableChannel& table_channel,
                           const TableServoTask& tables)
-      : model_(model), bus_(bus), tables_(tables), rng_(model.seed), noise_(0.0, model.noise_m) {}
+      : model_(model),
+        table_channel_(table_channel),
+        tables_(tables),
+        rng_(model.seed),
+        noise_(0.0, model.noise_m) {}
   const char* name() const noexcept override { return "calibration"; }
 
   void configure(rt::TaskSetup& setup) override {
@@ -115,10 +119,11 @@ class CalibrationRecorderTask final : public rt::Task {
     double measured = 0.0;
     if (e.axis >= 0) {
       const int slot = e.axis == 0 ? 0 : 1;
-      measured = bus_.actual(e.axis) + (model_.noise_m > 0.0 ? noise_(rng_) : 0.0);
+      measured =
+          table_channel_.actual_pose_in_rig(e.axis) + (model_.noise_m > 0.0 ? noise_(rng_) : 0.0);
       std::size_t& count = count_[slot];
       if (count < commanded_[slot].size()) {  // a longer run than the file's: keep the first
-        commanded_[slot][count] = bus_.command(e.axis);
+        commanded_[slot][count] = table_channel_.command_pose_in_rig(e.axis);
         measured_[slot][count] = measured;
         ++count;
       }
@@ -158,7 +163,7 @@ class CalibrationRecorderTask final : public rt::Task {
 
  private:
   const CalibrationModel& model_;
-  const TableBus& bus_;
+  const TableChannel& table_channel_;
   const TableServoTask& tables_;
   double period_s_{0.001};
   std::vector<double> commanded_[2];  // 0: x (X-Y table), 1: z (HEXA)
@@ -216,7 +221,7 @@ void build_table_calibration_scenario(config::Map& root, const config::Document&
   }
   // Peak speed of the chirp (amplitude * 2 pi f_end, plus the taper) must be inside the limits
   // that the servo enforces; say so here rather than fault at the end of a sweep.
-  const double peak_speed = model->amplitude_m * 2 * kPi * model->f_end_hz * 1.1;
+  const double peak_speed = model->amplitude_m * 2 * std::numbers::pi * model->f_end_hz * 1.1;
   if (peak_speed > model->tables.xy_max_speed_mps(0) ||
       peak_speed > model->tables.hexa_max_speed(2)) {
     root.where("excitation")
@@ -224,14 +229,15 @@ void build_table_calibration_scenario(config::Map& root, const config::Document&
                " m/s exceeds a table speed limit; lower amplitude_m or f_end_hz");
   }
 
-  auto bus = std::make_shared<TableBus>();
-  auto tables_task = std::make_unique<TableServoTask>(model->tables, *bus, plant::Pose6::Zero());
-  auto recorder = std::make_unique<CalibrationRecorderTask>(*model, *bus, *tables_task);
-  out.tasks.push_back(std::make_unique<ExcitationTask>(*model, *bus));
+  auto table_channel = std::make_shared<TableChannel>();
+  auto tables_task =
+      std::make_unique<TableServoTask>(model->tables, *table_channel, control::Pose6::Zero());
+  auto recorder = std::make_unique<CalibrationRecorderTask>(*model, *table_channel, *tables_task);
+  out.tasks.push_back(std::make_unique<ExcitationTask>(*model, *table_channel));
   out.tasks.push_back(std::move(tables_task));
   out.tasks.push_back(std::move(recorder));
   out.shared.push_back(model);
-  out.shared.push_back(bus);
+  out.shared.push_back(table_channel);
 }
 
 }  // namespace moth::hil

@@ -12,20 +12,19 @@
 // With no table delay the loop's own sampling adds no energy (semi-implicit Euler, see
 // control/payload/payload_dynamics.h), so cor_ideal = 1 for an undamped contact. With the
 // response delay tau the measured force lags the motion by tau, a negative damping k*tau, and
-// the CoR becomes exp(pi*wn*tau/2) (DESIGN.md, "Table response delay and the CoR").
+// the CoR becomes exp(pi*wn*tau/2) (control/dtc/README.md, "Table response delay and the CoR").
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <string>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 #include "hil/space/rig_tasks.h"
 #include "hil/space/space_config.h"
 #include "hil/space/space_scenarios.h"
 
 namespace moth::hil {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct CorModel {
   control::PayloadModel payload;
@@ -40,19 +39,20 @@ struct CorModel {
 // The rig's stiff environment: a one-sided undamped spring at wall = home + gap along the axis.
 class ContactTask final : public rt::Task {
  public:
-  ContactTask(const CorModel& model, const TableBus& table, PayloadBus& payload)
-      : model_(model), table_(table), payload_(payload) {}
+  ContactTask(const CorModel& model, const TableChannel& table_channel,
+              PayloadChannel& payload_channel)
+      : model_(model), table_channel_(table_channel), payload_channel_(payload_channel) {}
   const char* name() const noexcept override { return "contact"; }
   void configure(rt::TaskSetup& setup) override {
     force_ = setup.signals.add("f_s_N");
     penetration_ = setup.signals.add("penetration_m");
   }
   rt::Status step(const rt::CycleTime&) noexcept override {
-    const double penetration = table_.actual(model_.axis) - model_.gap_m;
+    const double penetration = table_channel_.actual_pose_in_rig(model_.axis) - model_.gap_m;
     const double force = penetration > 0.0 ? -model_.stiffness_N_per_m * penetration : 0.0;
-    payload_.wrench.force_W_N.setZero();
-    payload_.wrench.torque_W_Nm.setZero();
-    payload_.wrench.force_W_N(model_.axis) = force;
+    payload_channel_.applied_wrench.force_W_N.setZero();
+    payload_channel_.applied_wrench.torque_W_Nm.setZero();
+    payload_channel_.applied_wrench.force_W_N(model_.axis) = force;
     *force_ = force;
     *penetration_ = std::max(penetration, 0.0);
     return rt::Status::kOk;
@@ -60,33 +60,35 @@ class ContactTask final : public rt::Task {
 
  private:
   const CorModel& model_;
-  const TableBus& table_;
-  PayloadBus& payload_;
+  const TableChannel& table_channel_;
+  PayloadChannel& payload_channel_;
   double* force_{};
   double* penetration_{};
 };
 
 class PayloadTask final : public rt::Task {
  public:
-  PayloadTask(const CorModel& model, PayloadBus& bus) : model_(model), bus_(bus) {}
+  PayloadTask(const CorModel& model, PayloadChannel& channel)
+      : model_(model), payload_channel_(channel) {}
   const char* name() const noexcept override { return "payload"; }
   void configure(rt::TaskSetup& setup) override {
     dt_s_ = setup.period_s;
-    bus_.state = control::PayloadState{};
-    bus_.state.v_WB_W_mps(model_.axis) = model_.throw_speed_mps;
+    payload_channel_.state = control::PayloadState{};
+    payload_channel_.state.v_WB_W_mps(model_.axis) = model_.throw_speed_mps;
     x_ = setup.signals.add("x_t_m");
     v_ = setup.signals.add("v_t_mps");
   }
   rt::Status step(const rt::CycleTime&) noexcept override {
-    control::step_payload(model_.payload, bus_.state, bus_.wrench, dt_s_);
-    *x_ = bus_.state.p_WB_m(model_.axis);
-    *v_ = bus_.state.v_WB_W_mps(model_.axis);
+    control::step_payload(model_.payload, payload_channel_.state, payload_channel_.applied_wrench,
+                          dt_s_);
+    *x_ = payload_channel_.state.p_WB_m(model_.axis);
+    *v_ = payload_channel_.state.v_WB_W_mps(model_.axis);
     return rt::Status::kOk;
   }
 
  private:
   const CorModel& model_;
-  PayloadBus& bus_;
+  PayloadChannel& payload_channel_;
   double dt_s_{0.001};
   double* x_{};
   double* v_{};
@@ -95,17 +97,18 @@ class PayloadTask final : public rt::Task {
 // Measures the CoR: v_in just before the first contact force, v_out once it has ended.
 class CorMonitorTask final : public rt::Task {
  public:
-  CorMonitorTask(const CorModel& model, const PayloadBus& payload, const TableServoTask& tables)
-      : model_(model), payload_(payload), tables_(tables) {}
+  CorMonitorTask(const CorModel& model, const PayloadChannel& payload_channel,
+                 const TableServoTask& tables)
+      : model_(model), payload_channel_(payload_channel), tables_(tables) {}
   const char* name() const noexcept override { return "cor_monitor"; }
   void configure(rt::TaskSetup& setup) override { dt_s_ = setup.period_s; }
   rt::Status start(const rt::CycleTime&) noexcept override {
-    v_prev_ = payload_.state.v_WB_W_mps(model_.axis);
+    v_prev_ = payload_channel_.state.v_WB_W_mps(model_.axis);
     return rt::Status::kOk;
   }
   rt::Status step(const rt::CycleTime&) noexcept override {
-    const double force = payload_.wrench.force_W_N(model_.axis);
-    const double v = payload_.state.v_WB_W_mps(model_.axis);
+    const double force = payload_channel_.applied_wrench.force_W_N(model_.axis);
+    const double v = payload_channel_.state.v_WB_W_mps(model_.axis);
     const bool touching = force != 0.0;
     if (touching && !touching_prev_) {
       ++contacts_;
@@ -124,7 +127,7 @@ class CorMonitorTask final : public rt::Task {
     const double wn = std::sqrt(model_.stiffness_N_per_m / model_.payload.mass_kg);
     const double tau =
         model_.axis < 2 ? tables_.servo().xy_delay_s() : tables_.servo().hexa_delay_s();
-    const double predicted = std::exp(kPi * wn * tau / 2.0);
+    const double predicted = std::exp(std::numbers::pi * wn * tau / 2.0);
     const double ideal = 1.0;  // undamped contact, no delay
     const bool complete = contacts_ >= 1 && !touching_prev_;
     const double cor = complete ? std::abs(v_out_) / std::abs(v_in_) : std::nan("");
@@ -137,7 +140,7 @@ class CorMonitorTask final : public rt::Task {
     metrics.set("v_out_mps", v_out_);
     metrics.set("contacts", contacts_);
     metrics.set("contact_time_s", contact_cycles_ * dt_s_);
-    metrics.set("contact_time_theory_s", kPi / wn);
+    metrics.set("contact_time_theory_s", std::numbers::pi / wn);
     metrics.set("max_force_N", max_force_N_);
     metrics.set("true_delay_s", tau);
     metrics.set("compensation_delay_s",
@@ -146,12 +149,12 @@ class CorMonitorTask final : public rt::Task {
                            ? model_.compensation.delay_s
                            : model_.compensation.hexa_delay_s)
                     : 0.0);
-    metrics.set("contact_natural_frequency_hz", wn / (2 * kPi));
+    metrics.set("contact_natural_frequency_hz", wn / (2 * std::numbers::pi));
   }
 
  private:
   const CorModel& model_;
-  const PayloadBus& payload_;
+  const PayloadChannel& payload_channel_;
   const TableServoTask& tables_;
   double dt_s_{0.001};
   double v_prev_{};
@@ -188,7 +191,7 @@ void build_cor_collision_scenario(config::Map& root, const config::Document& doc
   }
   if (has_f) {
     const double f = contact.number("natural_frequency_hz", Range::closed(0.01, 100.0));
-    model->stiffness_N_per_m = model->payload.mass_kg * std::pow(2 * kPi * f, 2);
+    model->stiffness_N_per_m = model->payload.mass_kg * std::pow(2 * std::numbers::pi * f, 2);
   }
   if (has_k) model->stiffness_N_per_m = contact.number("stiffness_N_per_m", Range::positive());
   model->gap_m = contact.number_or("gap_m", model->gap_m, Range::positive());
@@ -196,21 +199,21 @@ void build_cor_collision_scenario(config::Map& root, const config::Document& doc
   model->throw_speed_mps =
       root.number_or("throw_speed_mps", model->throw_speed_mps, Range::closed(1e-4, 1.0));
 
-  auto payload_bus = std::make_shared<PayloadBus>();
-  auto table_bus = std::make_shared<TableBus>();
+  auto payload_channel = std::make_shared<PayloadChannel>();
+  auto table_channel = std::make_shared<TableChannel>();
   auto tables_task =
-      std::make_unique<TableServoTask>(model->tables, *table_bus, plant::Pose6::Zero());
-  auto monitor = std::make_unique<CorMonitorTask>(*model, *payload_bus, *tables_task);
-  out.tasks.push_back(std::make_unique<ContactTask>(*model, *table_bus, *payload_bus));
-  out.tasks.push_back(std::make_unique<PayloadTask>(*model, *payload_bus));
+      std::make_unique<TableServoTask>(model->tables, *table_channel, control::Pose6::Zero());
+  auto monitor = std::make_unique<CorMonitorTask>(*model, *payload_channel, *tables_task);
+  out.tasks.push_back(std::make_unique<ContactTask>(*model, *table_channel, *payload_channel));
+  out.tasks.push_back(std::make_unique<PayloadTask>(*model, *payload_channel));
   out.tasks.push_back(std::make_unique<TableCommandTask>(
-      model->payload, model->compensation, *payload_bus, *table_bus, Eigen::Vector3d::Zero(),
-      plant::Pose6::Zero()));
+      model->payload, model->compensation, *payload_channel, *table_channel,
+      Eigen::Vector3d::Zero(), control::Pose6::Zero()));
   out.tasks.push_back(std::move(tables_task));
   out.tasks.push_back(std::move(monitor));
   out.shared.push_back(model);
-  out.shared.push_back(payload_bus);
-  out.shared.push_back(table_bus);
+  out.shared.push_back(payload_channel);
+  out.shared.push_back(table_channel);
 }
 
 }  // namespace moth::hil

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::hil {
 namespace {
@@ -13,15 +13,16 @@ constexpr const char* kAxis[6] = {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", 
 
 TableCommandTask::TableCommandTask(const control::PayloadModel& payload,
                                    const control::DelayCompensationModel& model,
-                                   const PayloadBus& payload_bus, TableBus& table_bus,
+                                   const PayloadChannel& payload_channel,
+                                   TableChannel& table_channel,
                                    const Eigen::Vector3d& payload_home_m,
-                                   const plant::Pose6& table_home)
+                                   const control::Pose6& table_home_in_rig)
     : payload_(payload),
       model_(model),
-      payload_bus_(payload_bus),
-      table_bus_(table_bus),
+      payload_channel_(payload_channel),
+      table_channel_(table_channel),
       payload_home_m_(payload_home_m),
-      table_home_(table_home) {}
+      table_home_in_rig_(table_home_in_rig) {}
 
 void TableCommandTask::configure(rt::TaskSetup& setup) {
   control::validate(model_);
@@ -30,11 +31,13 @@ void TableCommandTask::configure(rt::TaskSetup& setup) {
 
 rt::Status TableCommandTask::step(const rt::CycleTime&) noexcept {
   control::TableCommand command;
-  control::table_command(model_, payload_, payload_bus_.state, payload_bus_.wrench, command);
+  control::table_command(model_, payload_, payload_channel_.state, payload_channel_.applied_wrench,
+                         command);
   command.pose.head<3>() -= payload_home_m_;
-  table_bus_.command = command.pose + table_home_;
-  table_bus_.command_velocity = command.velocity;
-  *prediction_m_ = (command.pose.head<3>() - (payload_bus_.state.p_WB_m - payload_home_m_)).norm();
+  table_channel_.command_pose_in_rig = command.pose + table_home_in_rig_;
+  table_channel_.command_rate_in_rig = command.velocity;
+  *prediction_m_ =
+      (command.pose.head<3>() - (payload_channel_.state.p_WB_m - payload_home_m_)).norm();
   return rt::Status::kOk;
 }
 
@@ -45,17 +48,17 @@ rt::StopProgress TableCommandTask::stopping_step(const rt::CycleTime&) noexcept 
   return rt::StopProgress::kDone;
 }
 
-TableServoTask::TableServoTask(const plant::TableServoModel& model, TableBus& bus,
-                               const plant::Pose6& home)
-    : model_(model), bus_(bus), home_(home) {}
+TableServoTask::TableServoTask(const plant::TableServoModel& model, TableChannel& channel,
+                               const control::Pose6& home_in_rig)
+    : model_(model), table_channel_(channel), home_in_rig_(home_in_rig) {}
 
 void TableServoTask::configure(rt::TaskSetup& setup) {
   servo_.configure(model_, setup.period_s);
-  servo_.reset(home_);
+  servo_.reset(home_in_rig_);
   period_s_ = setup.period_s;
-  bus_.command = home_;
-  bus_.actual = home_;
-  bus_.actual_velocity.setZero();
+  table_channel_.command_pose_in_rig = home_in_rig_;
+  table_channel_.actual_pose_in_rig = home_in_rig_;
+  table_channel_.actual_rate_in_rig.setZero();
   for (int i = 0; i < 6; ++i) {
     command_[i] = setup.signals.add(std::string("table_cmd_") + kAxis[i]);
     actual_[i] = setup.signals.add(std::string("table_") + kAxis[i]);
@@ -63,16 +66,16 @@ void TableServoTask::configure(rt::TaskSetup& setup) {
 }
 
 void TableServoTask::publish() noexcept {
-  bus_.actual = servo_.actual_pose();
-  bus_.actual_velocity = servo_.actual_velocity();
+  table_channel_.actual_pose_in_rig = servo_.actual_pose();
+  table_channel_.actual_rate_in_rig = servo_.actual_velocity();
   for (int i = 0; i < 6; ++i) {
-    *command_[i] = bus_.command(i);
-    *actual_[i] = bus_.actual(i);
+    *command_[i] = table_channel_.command_pose_in_rig(i);
+    *actual_[i] = table_channel_.actual_pose_in_rig(i);
   }
 }
 
 rt::Status TableServoTask::start(const rt::CycleTime&) noexcept {
-  servo_.reset(bus_.command);
+  servo_.reset(table_channel_.command_pose_in_rig);
   command_rate_.setZero();
   stop_ramp_ = SafeStopRamp{};
   publish();
@@ -80,15 +83,17 @@ rt::Status TableServoTask::start(const rt::CycleTime&) noexcept {
 }
 
 rt::Status TableServoTask::step(const rt::CycleTime&) noexcept {
-  const plant::Pose6 previous = servo_.last_command();
-  if (servo_.step(bus_.command) != rt::Status::kOk) {
+  const control::Pose6 previous = servo_.last_command();
+  if (servo_.step(table_channel_.command_pose_in_rig) != rt::Status::kOk) {
     fault_.set("%s", servo_.fault_reason());
     publish();
     return rt::Status::kFault;
   }
-  command_rate_ = (bus_.command - previous) / period_s_;
+  command_rate_ = (table_channel_.command_pose_in_rig - previous) / period_s_;
   publish();
-  max_lag_m_ = std::max(max_lag_m_, (bus_.command.head<3>() - bus_.actual.head<3>()).norm());
+  max_lag_m_ = std::max(max_lag_m_, (table_channel_.command_pose_in_rig.head<3>() -
+                                     table_channel_.actual_pose_in_rig.head<3>())
+                                        .norm());
   return rt::Status::kOk;
 }
 
@@ -96,16 +101,17 @@ rt::StopProgress TableServoTask::stopping_step(const rt::CycleTime& time) noexce
   if (servo_.faulted()) return rt::StopProgress::kDone;  // the drives are off; nothing to hold
   if (!stop_ramp_.active()) stop_ramp_.begin(command_rate_);
   // The velocity is linear over the period: the pose advances by its mean times the period.
-  const plant::Vector6 rate_before = stop_ramp_.velocity();
-  const plant::Vector6& rate_after = stop_ramp_.advance(time.period_s);
-  bus_.command = servo_.last_command() + (0.5 * time.period_s) * (rate_before + rate_after);
-  if (servo_.step(bus_.command) != rt::Status::kOk) {
+  const control::PoseRate6 rate_before = stop_ramp_.velocity();
+  const control::PoseRate6& rate_after = stop_ramp_.advance(time.period_s);
+  table_channel_.command_pose_in_rig =
+      servo_.last_command() + (0.5 * time.period_s) * (rate_before + rate_after);
+  if (servo_.step(table_channel_.command_pose_in_rig) != rt::Status::kOk) {
     fault_.set("%s", servo_.fault_reason());
     publish();
     return rt::StopProgress::kDone;  // faulted on the way: the drives are off
   }
   publish();
-  return stop_ramp_.finished() && bus_.actual_velocity.norm() < 1e-5
+  return stop_ramp_.finished() && table_channel_.actual_rate_in_rig.norm() < 1e-5
              ? rt::StopProgress::kDone
              : rt::StopProgress::kInProgress;
 }

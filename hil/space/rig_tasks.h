@@ -4,7 +4,7 @@
 //   TableCommandTask  control side: the table command from the payload state, through the
 //                     delay-time compensation (off: the current pose; predict: tau ahead).
 //   TableServoTask    plant side: the X-Y + HEXA servo; on the real rig the table drivers take
-//                     its place, with the same bus.
+//                     its place, with the same channel.
 // Table frame: the table pose is the payload pose relative to the payload's home, added to the
 // table's home: [p_WB - p_home + table_home_xyz; rpy(q_WB) + table_home_rpy]. The payload's home
 // orientation is the identity (the grip frame is aligned with the payload frame at the start).
@@ -16,24 +16,29 @@
 
 namespace moth::hil {
 
-struct TableBus {
-  plant::Pose6 command{plant::Pose6::Zero()};  // written by TableCommandTask (or a calibration)
-  control::Vector6 command_velocity{control::Vector6::Zero()};
-  plant::Pose6 actual{plant::Pose6::Zero()};  // written by TableServoTask
-  plant::Vector6 actual_velocity{plant::Vector6::Zero()};
+// What the table tasks share in memory each cycle. Poses are the tables' [x y z roll pitch yaw]
+// in the rig frame (the X-Y table absolute, the HEXA composed on it: TableServo::actual_pose),
+// rates their time derivatives [m/s; roll-pitch-yaw rad/s].
+struct TableChannel {
+  // Written by TableCommandTask (or a calibration's excitation).
+  control::Pose6 command_pose_in_rig{control::Pose6::Zero()};
+  control::PoseRate6 command_rate_in_rig{control::PoseRate6::Zero()};
+  // Written by TableServoTask: where the tables actually are.
+  control::Pose6 actual_pose_in_rig{control::Pose6::Zero()};
+  control::PoseRate6 actual_rate_in_rig{control::PoseRate6::Zero()};
 };
 
-struct PayloadBus {
-  control::PayloadState state;  // written by the payload task
-  control::Wrench wrench;       // the wrench applied this cycle (from the F/T reading)
+struct PayloadChannel {
+  control::PayloadState state;     // written by the payload task
+  control::Wrench applied_wrench;  // at the COM, world frame: applied this cycle (F/T reading)
 };
 
 class TableCommandTask final : public rt::Task {
  public:
   TableCommandTask(const control::PayloadModel& payload,
-                   const control::DelayCompensationModel& model, const PayloadBus& payload_bus,
-                   TableBus& table_bus, const Eigen::Vector3d& payload_home_m,
-                   const plant::Pose6& table_home);
+                   const control::DelayCompensationModel& model,
+                   const PayloadChannel& payload_channel, TableChannel& table_channel,
+                   const Eigen::Vector3d& payload_home_m, const control::Pose6& table_home_in_rig);
   [[nodiscard]] const char* name() const noexcept override { return "table_command"; }
   void configure(rt::TaskSetup& setup) override;
   // Computes the first command, so that TableServoTask::start() can begin there (a payload
@@ -46,19 +51,20 @@ class TableCommandTask final : public rt::Task {
  private:
   const control::PayloadModel& payload_;
   const control::DelayCompensationModel& model_;
-  const PayloadBus& payload_bus_;
-  TableBus& table_bus_;
+  const PayloadChannel& payload_channel_;
+  TableChannel& table_channel_;
   Eigen::Vector3d payload_home_m_;
-  plant::Pose6 table_home_;
+  control::Pose6 table_home_in_rig_;
   double* prediction_m_{};  // |commanded - current| translation (the compensation's lead)
 };
 
 class TableServoTask final : public rt::Task {
  public:
-  TableServoTask(const plant::TableServoModel& model, TableBus& bus, const plant::Pose6& home);
+  TableServoTask(const plant::TableServoModel& model, TableChannel& channel,
+                 const control::Pose6& home_in_rig);
   [[nodiscard]] const char* name() const noexcept override { return "tables"; }
   void configure(rt::TaskSetup& setup) override;
-  // The tables start at rest at the first command (the bus command written by the commanding
+  // The tables start at rest at the first command (the channel's command written by the commanding
   // task's start(), else the home pose). Must come after the commanding task.
   rt::Status start(const rt::CycleTime& time) noexcept override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
@@ -73,11 +79,11 @@ class TableServoTask final : public rt::Task {
  private:
   void publish() noexcept;
   const plant::TableServoModel& model_;
-  TableBus& bus_;
-  plant::Pose6 home_;
+  TableChannel& table_channel_;
+  control::Pose6 home_in_rig_;
   plant::TableServo servo_;
   double period_s_{};
-  plant::Vector6 command_rate_{plant::Vector6::Zero()};  // d/dt of the last accepted command
+  control::PoseRate6 command_rate_{control::PoseRate6::Zero()};  // d/dt of the last command
   SafeStopRamp stop_ramp_;
   double* command_[6]{};
   double* actual_[6]{};

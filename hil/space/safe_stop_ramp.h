@@ -10,7 +10,7 @@
 // 0.5 s: at the scenarios' 0.01 m/s that is 0.02 m/s^2 and 2.5 mm of travel; at the arm's 0.25
 // m/s speed limit 0.5 m/s^2 and 63 mm. It must stay well inside the executive's
 // safe_stop_timeout_s (2 s by default) with the servos' few-ms lag after it.
-#include <Eigen/Core>
+#include "control/math/vector6.h"
 
 namespace moth::hil {
 
@@ -18,7 +18,8 @@ inline constexpr double kSafeStopRamp_s = 0.5;
 
 class SafeStopRamp {
  public:
-  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  // Per axis: a twist [m/s; rad/s] for the arm, a pose rate [m/s; rpy rad/s] for the tables.
+  using Vector6 = control::Vector6;
 
   // Starts the ramp from `velocity` (the last command before the stop). RT-safe.
   void begin(const Vector6& velocity) noexcept {

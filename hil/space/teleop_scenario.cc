@@ -24,9 +24,9 @@ struct SpaceHilModels {
   plant::TableServoModel tables;
   plant::SlaveRigModel rig;
   TeleopMetricsConfig metrics;
-  TeleopBus bus;
-  PayloadBus payload_bus;
-  TableBus table_bus;
+  TeleopChannels channels;
+  PayloadChannel payload_channel;
+  TableChannel table_channel;
 };
 
 }  // namespace
@@ -92,19 +92,20 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
   // their home, the HIL payload's centre of mass (= the grip) is there, and so are the virtual
   // arm and the virtual payload's grip point.
   const Eigen::Vector3d payload_home_m = Eigen::Vector3d::Zero();
-  const plant::Pose6 table_home = plant::Pose6::Zero();
-  TeleopBus& bus = m->bus;
-  out.tasks.push_back(std::make_unique<EarthTask>(m->script, m->earth, bus));
-  out.tasks.push_back(std::make_unique<UplinkTask>(m->teleop.delay_s, bus));
-  out.tasks.push_back(std::make_unique<SlaveLawTask>(m->teleop.slave_law, bus));
-  out.tasks.push_back(std::make_unique<HilPayloadTask>(m->payload, bus, m->payload_bus));
-  out.tasks.push_back(std::make_unique<TableCommandTask>(
-      m->payload, m->compensation, m->payload_bus, m->table_bus, payload_home_m, table_home));
-  out.tasks.push_back(std::make_unique<TableServoTask>(m->tables, m->table_bus, table_home));
-  out.tasks.push_back(std::make_unique<SlaveRigTask>(m->rig, m->table_bus, bus));
-  out.tasks.push_back(std::make_unique<DownlinkTask>(m->teleop.delay_s, bus));
-  out.tasks.push_back(
-      std::make_unique<TeleopMetricsTask>(m->metrics, m->payload.mass_kg, bus, m->payload_bus));
+  const control::Pose6 table_home = control::Pose6::Zero();
+  TeleopChannels& channels = m->channels;
+  out.tasks.push_back(std::make_unique<EarthTask>(m->script, m->earth, channels));
+  out.tasks.push_back(std::make_unique<UplinkTask>(m->teleop.delay_s, channels));
+  out.tasks.push_back(std::make_unique<SlaveLawTask>(m->teleop.slave_law, channels));
+  out.tasks.push_back(std::make_unique<HilPayloadTask>(m->payload, channels, m->payload_channel));
+  out.tasks.push_back(std::make_unique<TableCommandTask>(m->payload, m->compensation,
+                                                         m->payload_channel, m->table_channel,
+                                                         payload_home_m, table_home));
+  out.tasks.push_back(std::make_unique<TableServoTask>(m->tables, m->table_channel, table_home));
+  out.tasks.push_back(std::make_unique<SlaveRigTask>(m->rig, m->table_channel, channels));
+  out.tasks.push_back(std::make_unique<DownlinkTask>(m->teleop.delay_s, channels));
+  out.tasks.push_back(std::make_unique<TeleopMetricsTask>(m->metrics, m->payload.mass_kg, channels,
+                                                          m->payload_channel));
   out.shared.push_back(m);
 }
 

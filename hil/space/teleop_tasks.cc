@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 namespace moth::hil {
 namespace {
@@ -31,8 +31,8 @@ void write3(const Slots& slots, const V& v) noexcept {
 void EarthTask::configure(rt::TaskSetup& setup) {
   control::validate(script_);
   control::validate(model_);
-  control::reset(bus_.earth, Pose6::Zero());
-  bus_.master_force_N.setZero();
+  control::reset(channels_.earth, Pose6::Zero());
+  channels_.master_force_W_N.setZero();
   script_data_ = {};
   add3(setup, "f_m", "N", f_m_);
   add3(setup, "x_vir", "m", x_vir_);
@@ -45,53 +45,54 @@ void EarthTask::configure(rt::TaskSetup& setup) {
 }
 
 rt::Status EarthTask::step(const rt::CycleTime& time) noexcept {
-  bus_.master_force_N = control::master_force_at(script_, script_data_, time.time_s);
-  if (!control::step_earth_side(model_, bus_.earth, bus_.master_force_N, time.period_s)) {
+  channels_.master_force_W_N = control::master_force_at(script_, script_data_, time.time_s);
+  if (!control::step_earth_side(model_, channels_.earth, channels_.master_force_W_N,
+                                time.period_s)) {
     fault_.set("earth: the virtual arm or payload reached pitch +-90 deg (B(phi) is singular)");
     return rt::Status::kFault;
   }
-  write3(f_m_, bus_.master_force_N);
-  write3(x_vir_, bus_.earth.arm.pose);
-  write3(v_vir_, bus_.earth.arm.velocity);
-  write3(f_vir_, bus_.earth.arm.contact_force_N);
-  write3(x_t_, bus_.earth.payload.pose);
-  write3(v_t_, bus_.earth.payload.velocity);
+  write3(f_m_, channels_.master_force_W_N);
+  write3(x_vir_, channels_.earth.arm.pose);
+  write3(v_vir_, channels_.earth.arm.velocity);
+  write3(f_vir_, channels_.earth.arm.contact_force_N);
+  write3(x_t_, channels_.earth.payload.pose);
+  write3(v_t_, channels_.earth.payload.velocity);
   // What the operator's display shows of the slave: the downlink of the previous cycle.
-  *x_s_earth_ = bus_.on_earth.slave_pose(0);
-  *f_s_earth_ = bus_.on_earth.measured_wrench_N(0);
+  *x_s_earth_ = channels_.on_earth.slave_pose_W(0);
+  *f_s_earth_ = channels_.on_earth.measured_wrench_W_N(0);
   return rt::Status::kOk;
 }
 
 // --------------------------------------------------------------------------- delay lines
 void UplinkTask::configure(rt::TaskSetup& setup) {
   UplinkSample initial;  // operator at rest, virtual arm at its start pose
-  initial.virtual_pose = bus_.earth.arm.pose;
+  initial.virtual_pose_W = channels_.earth.arm.pose;
   line_.configure(delay_s_, setup.period_s, initial, "teleop.delay_s");
-  bus_.on_orbit = initial;
+  channels_.on_orbit = initial;
 }
 
 rt::Status UplinkTask::step(const rt::CycleTime&) noexcept {
   UplinkSample sent;
-  sent.master_force_N = bus_.master_force_N;
-  sent.virtual_pose = bus_.earth.arm.pose;
-  sent.virtual_force_N = bus_.earth.arm.contact_force_N;
-  bus_.on_orbit = line_.push(sent);
+  sent.master_force_W_N = channels_.master_force_W_N;
+  sent.virtual_pose_W = channels_.earth.arm.pose;
+  sent.virtual_force_W_N = channels_.earth.arm.contact_force_N;
+  channels_.on_orbit = line_.push(sent);
   return rt::Status::kOk;
 }
 
 void DownlinkTask::configure(rt::TaskSetup& setup) {
   DownlinkSample initial;
-  initial.slave_pose = bus_.slave_pose;
+  initial.slave_pose_W = channels_.slave_pose_W;
   line_.configure(delay_s_, setup.period_s, initial, "teleop.delay_s");
-  bus_.on_earth = initial;
+  channels_.on_earth = initial;
 }
 
 rt::Status DownlinkTask::step(const rt::CycleTime&) noexcept {
   DownlinkSample sent;
-  sent.slave_pose = bus_.slave_pose;
-  sent.slave_velocity = bus_.slave_velocity;
-  sent.measured_wrench_N = bus_.measured_wrench_W;
-  bus_.on_earth = line_.push(sent);
+  sent.slave_pose_W = channels_.slave_pose_W;
+  sent.slave_velocity_W_mps = channels_.slave_velocity_W_mps;
+  sent.measured_wrench_W_N = channels_.measured_wrench_W_N;
+  channels_.on_earth = line_.push(sent);
   return rt::Status::kOk;
 }
 
@@ -106,17 +107,17 @@ void SlaveLawTask::configure(rt::TaskSetup& setup) {
 }
 
 rt::Status SlaveLawTask::step(const rt::CycleTime&) noexcept {
-  control::SlaveArmLawIn& in = bus_.law_in;
-  in.master_force_delayed_N = bus_.on_orbit.master_force_N;
-  in.virtual_pose_delayed = bus_.on_orbit.virtual_pose;
-  in.slave_pose = bus_.slave_pose;
-  in.slave_velocity_mps = bus_.slave_velocity;
-  in.measured_wrench_N = bus_.measured_wrench_W;
-  control::slave_velocity_command(model_, data_, in, bus_.law);
-  write3(v_r_, bus_.law.reference_velocity_mps);
-  write3(v_c_, bus_.law.velocity_command_mps);
+  control::SlaveArmLawIn& in = channels_.law_in;
+  in.master_force_delayed_N = channels_.on_orbit.master_force_W_N;
+  in.virtual_pose_delayed = channels_.on_orbit.virtual_pose_W;
+  in.slave_pose = channels_.slave_pose_W;
+  in.slave_velocity_mps = channels_.slave_velocity_W_mps;
+  in.measured_wrench_N = channels_.measured_wrench_W_N;
+  control::slave_velocity_command(model_, data_, in, channels_.law);
+  write3(v_r_, channels_.law.reference_velocity_mps);
+  write3(v_c_, channels_.law.velocity_command_mps);
   *x_vir_delayed_ = in.virtual_pose_delayed(0);
-  *f_vir_delayed_ = bus_.on_orbit.virtual_force_N(0);
+  *f_vir_delayed_ = channels_.on_orbit.virtual_force_W_N(0);
   return rt::Status::kOk;
 }
 
@@ -124,8 +125,8 @@ rt::Status SlaveLawTask::step(const rt::CycleTime&) noexcept {
 void HilPayloadTask::configure(rt::TaskSetup& setup) {
   control::validate(model_);
   dt_s_ = setup.period_s;
-  out_.state = control::PayloadState{};
-  out_.wrench = control::Wrench{};
+  payload_channel_.state = control::PayloadState{};
+  payload_channel_.applied_wrench = control::Wrench{};
   for (int i = 0; i < 6; ++i) x_[i] = setup.signals.add(std::string("payload_") + kPose[i]);
   for (int i = 0; i < 3; ++i)
     v_[i] = setup.signals.add(std::string("payload_v_") + kXyz[i] + "_mps");
@@ -133,19 +134,19 @@ void HilPayloadTask::configure(rt::TaskSetup& setup) {
 
 rt::Status HilPayloadTask::step(const rt::CycleTime&) noexcept {
   // The grip sits at the centre of mass: the measured force and torque act there unchanged.
-  out_.wrench.force_W_N = bus_.measured_wrench_W.head<3>();
-  out_.wrench.torque_W_Nm = bus_.measured_wrench_W.tail<3>();
-  control::step_payload(model_, out_.state, out_.wrench, dt_s_);
-  const Pose6 x = control::pose6_of(out_.state);
+  payload_channel_.applied_wrench.force_W_N = channels_.measured_wrench_W_N.head<3>();
+  payload_channel_.applied_wrench.torque_W_Nm = channels_.measured_wrench_W_N.tail<3>();
+  control::step_payload(model_, payload_channel_.state, payload_channel_.applied_wrench, dt_s_);
+  const Pose6 x = control::pose6_of(payload_channel_.state);
   for (int i = 0; i < 6; ++i) *x_[i] = x(i);
-  write3(v_, out_.state.v_WB_W_mps);
+  write3(v_, payload_channel_.state.v_WB_W_mps);
   return rt::Status::kOk;
 }
 
 // --------------------------------------------------------------------------------- rig
 void SlaveRigTask::configure(rt::TaskSetup& setup) {
   rig_.configure(model_, setup.period_s);
-  rig_.reset(tables_.actual);  // the hand holds the grip where the tables start
+  rig_.reset(table_channel_.actual_pose_in_rig);  // the hand holds the grip where the tables start
   for (int i = 0; i < 6; ++i) x_s_[i] = setup.signals.add(std::string("x_s_") + kPose[i]);
   add3(setup, "v_s", "mps", v_s_);
   for (int i = 0; i < 6; ++i) f_s_[i] = setup.signals.add(std::string("f_s_") + kWrench[i]);
@@ -154,25 +155,27 @@ void SlaveRigTask::configure(rt::TaskSetup& setup) {
 }
 
 void SlaveRigTask::publish() noexcept {
-  bus_.slave_pose = rig_.arm().pose();
-  bus_.slave_velocity = rig_.arm().velocity();
+  channels_.slave_pose_W = rig_.arm().pose();
+  channels_.slave_velocity_W_mps = rig_.arm().velocity();
   // The reading is in the sensor frame, which turns with the grip: into the world frame with
   // the orientation the tables report.
-  const Eigen::Matrix3d R_WS = control::quat_of_rpy(tables_.actual.tail<3>()).toRotationMatrix();
+  const Eigen::Matrix3d R_WS =
+      control::quat_of_rpy(table_channel_.actual_pose_in_rig.tail<3>()).toRotationMatrix();
   const Vector6& f_S = rig_.ft_reading_S();
-  bus_.measured_wrench_W.head<3>().noalias() = R_WS * f_S.head<3>();
-  bus_.measured_wrench_W.tail<3>().noalias() = R_WS * f_S.tail<3>();
+  channels_.measured_wrench_W_N.head<3>().noalias() = R_WS * f_S.head<3>();
+  channels_.measured_wrench_W_N.tail<3>().noalias() = R_WS * f_S.tail<3>();
   for (int i = 0; i < 6; ++i) {
-    *x_s_[i] = bus_.slave_pose(i);
-    *f_s_[i] = bus_.measured_wrench_W(i);
+    *x_s_[i] = channels_.slave_pose_W(i);
+    *f_s_[i] = channels_.measured_wrench_W_N(i);
   }
-  write3(v_s_, bus_.slave_velocity);
+  write3(v_s_, channels_.slave_velocity_W_mps);
   *f_true_x_ = rig_.true_wrench_W()(0);
 }
 
 rt::Status SlaveRigTask::step(const rt::CycleTime&) noexcept {
   const rt::Status s =
-      rig_.step(bus_.law.velocity_command_mps, tables_.actual, tables_.actual_velocity);
+      rig_.step(channels_.law.velocity_command_mps, table_channel_.actual_pose_in_rig,
+                table_channel_.actual_rate_in_rig);
   publish();
   if (s != rt::Status::kOk) fault_.set("slave rig: %s", rig_.fault_reason());
   return s;
@@ -185,10 +188,11 @@ rt::Status SlaveRigTask::start(const rt::CycleTime&) noexcept {
 
 rt::StopProgress SlaveRigTask::stopping_step(const rt::CycleTime& time) noexcept {
   if (rig_.arm().faulted()) return rt::StopProgress::kDone;  // the arm's drive is off
-  if (!stop_ramp_.active()) stop_ramp_.begin(bus_.law.velocity_command_mps);
-  bus_.law.velocity_command_mps = stop_ramp_.advance(time.period_s);
+  if (!stop_ramp_.active()) stop_ramp_.begin(channels_.law.velocity_command_mps);
+  channels_.law.velocity_command_mps = stop_ramp_.advance(time.period_s);
   // The sensor may stay overloaded (that may be why we stop); the arm is brought to rest anyway.
-  (void)rig_.step(bus_.law.velocity_command_mps, tables_.actual, tables_.actual_velocity);
+  (void)rig_.step(channels_.law.velocity_command_mps, table_channel_.actual_pose_in_rig,
+                  table_channel_.actual_rate_in_rig);
   publish();
   if (rig_.arm().faulted()) return rt::StopProgress::kDone;
   return stop_ramp_.finished() && rig_.arm().velocity().norm() < 1e-6
@@ -200,7 +204,7 @@ rt::StopProgress SlaveRigTask::stopping_step(const rt::CycleTime& time) noexcept
 void TeleopMetricsTask::configure(rt::TaskSetup& setup) { dt_s_ = setup.period_s; }
 
 rt::Status TeleopMetricsTask::step(const rt::CycleTime& time) noexcept {
-  const control::SlaveArmLawIn& in = bus_.law_in;
+  const control::SlaveArmLawIn& in = channels_.law_in;
   const double force_N = in.measured_wrench_N.head<3>().norm();
   max_force_N_ = std::max(max_force_N_, force_N);
   sum_force_sq_ += force_N * force_N;
@@ -209,15 +213,15 @@ rt::Status TeleopMetricsTask::step(const rt::CycleTime& time) noexcept {
   max_position_error_m_ = std::max(max_position_error_m_, position_error_m);
   sum_position_error_sq_ += position_error_m * position_error_m;
   const Eigen::Vector3d force_error =
-      in.measured_wrench_N.head<3>() - bus_.on_orbit.virtual_force_N.head<3>();
+      in.measured_wrench_N.head<3>() - channels_.on_orbit.virtual_force_W_N.head<3>();
   sum_force_error_N_ += force_error.norm();
   sum_force_bias_N_ += force_error(0);
   max_virtual_force_N_ =
-      std::max(max_virtual_force_N_, bus_.earth.arm.contact_force_N.head<3>().norm());
+      std::max(max_virtual_force_N_, channels_.earth.arm.contact_force_N.head<3>().norm());
   ++samples_;
 
   if (config_.momentum_check) {
-    const double v_r = bus_.law.reference_velocity_mps(0);
+    const double v_r = channels_.law.reference_velocity_mps(0);
     const double t = time.time_s;
     const bool in_window = t >= config_.window_start_s - 1e-9 && t < config_.window_end_s - 1e-9;
     if (in_window) {
@@ -228,7 +232,7 @@ rt::Status TeleopMetricsTask::step(const rt::CycleTime& time) noexcept {
       }
       impulse_Ns_ += in.measured_wrench_N(0) * dt_s_;
       reference_end_mps_ = v_r;
-      payload_momentum_end_Ns_ = mass_kg_ * payload_.state.v_WB_W_mps(0);
+      payload_momentum_end_Ns_ = mass_kg_ * payload_channel_.state.v_WB_W_mps(0);
       const double band = config_.settle_band * std::abs(v_r - reference_before_mps_);
       if (std::abs(in.slave_velocity_mps(0) - v_r) > band) {
         last_outside_s_ = t;
@@ -236,7 +240,7 @@ rt::Status TeleopMetricsTask::step(const rt::CycleTime& time) noexcept {
       }
     }
     reference_previous_mps_ = v_r;
-    payload_momentum_previous_Ns_ = mass_kg_ * payload_.state.v_WB_W_mps(0);
+    payload_momentum_previous_Ns_ = mass_kg_ * payload_channel_.state.v_WB_W_mps(0);
   }
   return rt::Status::kOk;
 }

@@ -11,7 +11,7 @@
 //   DownlinkTask    the slave's pose, velocity and wrench arrive on earth t_delay later
 //   TeleopMetricsTask  the §2.4-2.5 figures of merit
 // Every task but the last two stands for a real part: on the real rig SlaveRigTask and
-// TableServoTask give way to the drivers, with the same buses.
+// TableServoTask give way to the drivers, with the same channels.
 #include <cstdint>
 
 #include "control/delay/delay_line.h"
@@ -28,39 +28,44 @@
 namespace moth::hil {
 
 using control::Pose6;
+using control::Twist6;
 using control::Vector6;
+using control::Wrench6;
 
+// W is the one world frame of the teleoperation: the virtual side on earth and the rig share it
+// (every pose starts at its origin, teleop_scenario.cc). Twists [m/s; rad/s] and wrenches
+// [N; Nm] carry the unit of their linear part.
 struct UplinkSample {
-  Vector6 master_force_N{Vector6::Zero()};   // f_m
-  Pose6 virtual_pose{Pose6::Zero()};         // x_vir
-  Vector6 virtual_force_N{Vector6::Zero()};  // f_vir, only for the §2.5 comparison
+  Wrench6 master_force_W_N{Wrench6::Zero()};   // f_m
+  Pose6 virtual_pose_W{Pose6::Zero()};         // x_vir
+  Wrench6 virtual_force_W_N{Wrench6::Zero()};  // f_vir, only for the §2.5 comparison
 };
 
 struct DownlinkSample {
-  Pose6 slave_pose{Pose6::Zero()};
-  Vector6 slave_velocity{Vector6::Zero()};
-  Vector6 measured_wrench_N{Vector6::Zero()};
+  Pose6 slave_pose_W{Pose6::Zero()};
+  Twist6 slave_velocity_W_mps{Twist6::Zero()};
+  Wrench6 measured_wrench_W_N{Wrench6::Zero()};
 };
 
-// What the teleoperation tasks share, written in task order each cycle.
-struct TeleopBus {
-  Vector6 master_force_N{Vector6::Zero()};  // f_m(t), EarthTask
-  control::EarthSideData earth;             // x_vir, v_vir, f_vir, x_t, v_t, EarthTask
-  UplinkSample on_orbit;                    // the uplink's output, UplinkTask
-  control::SlaveArmLawIn law_in;            // what the law used this cycle, SlaveLawTask
-  control::SlaveArmLawOut law;              // v_s,c and its terms, SlaveLawTask
+// What the teleoperation tasks share in memory, written in task order each cycle.
+struct TeleopChannels {
+  Wrench6 master_force_W_N{Wrench6::Zero()};  // f_m(t), EarthTask
+  control::EarthSideData earth;               // x_vir, v_vir, f_vir, x_t, v_t, EarthTask
+  UplinkSample on_orbit;                      // the uplink's output, UplinkTask
+  control::SlaveArmLawIn law_in;              // what the law used this cycle, SlaveLawTask
+  control::SlaveArmLawOut law;                // v_s,c and its terms, SlaveLawTask
   // The rig's outputs at the end of the cycle, used by the next one (SlaveRigTask).
-  Pose6 slave_pose{Pose6::Zero()};             // x_s
-  Vector6 slave_velocity{Vector6::Zero()};     // v_s
-  Vector6 measured_wrench_W{Vector6::Zero()};  // f_s, the F/T reading in the world frame
-  DownlinkSample on_earth;                     // the downlink's output, DownlinkTask
+  Pose6 slave_pose_W{Pose6::Zero()};             // x_s
+  Twist6 slave_velocity_W_mps{Twist6::Zero()};   // v_s
+  Wrench6 measured_wrench_W_N{Wrench6::Zero()};  // f_s, the F/T reading turned into W
+  DownlinkSample on_earth;                       // the downlink's output, DownlinkTask
 };
 
 class EarthTask final : public rt::Task {
  public:
   EarthTask(const control::OperatorScriptModel& script, const control::EarthSideModel& model,
-            TeleopBus& bus)
-      : script_(script), model_(model), bus_(bus) {}
+            TeleopChannels& channels)
+      : script_(script), model_(model), channels_(channels) {}
   [[nodiscard]] const char* name() const noexcept override { return "earth"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
@@ -68,7 +73,7 @@ class EarthTask final : public rt::Task {
  private:
   const control::OperatorScriptModel& script_;
   const control::EarthSideModel& model_;
-  TeleopBus& bus_;
+  TeleopChannels& channels_;
   control::OperatorScriptData script_data_;
   double* f_m_[3]{};
   double* x_vir_[3]{};
@@ -82,27 +87,28 @@ class EarthTask final : public rt::Task {
 
 class UplinkTask final : public rt::Task {
  public:
-  UplinkTask(double delay_s, TeleopBus& bus) : delay_s_(delay_s), bus_(bus) {}
+  UplinkTask(double delay_s, TeleopChannels& channels) : delay_s_(delay_s), channels_(channels) {}
   [[nodiscard]] const char* name() const noexcept override { return "uplink"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
 
  private:
   double delay_s_;
-  TeleopBus& bus_;
+  TeleopChannels& channels_;
   control::DelayLine<UplinkSample> line_;
 };
 
 class SlaveLawTask final : public rt::Task {
  public:
-  SlaveLawTask(const control::SlaveArmLawModel& model, TeleopBus& bus) : model_(model), bus_(bus) {}
+  SlaveLawTask(const control::SlaveArmLawModel& model, TeleopChannels& channels)
+      : model_(model), channels_(channels) {}
   [[nodiscard]] const char* name() const noexcept override { return "slave_law"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
 
  private:
   const control::SlaveArmLawModel& model_;
-  TeleopBus& bus_;
+  TeleopChannels& channels_;
   control::SlaveArmLawData data_;
   double* v_r_[3]{};
   double* v_c_[3]{};
@@ -110,20 +116,22 @@ class SlaveLawTask final : public rt::Task {
   double* f_vir_delayed_{};
 };
 
-// The HIL payload: M dv/dt = f_s (DESIGN.md "The HIL loop's signs"), the full rigid body of
-// control/payload with the grip at the centre of mass.
+// The HIL payload: M dv/dt = f_s, f_s the wrench the arm applies to the grip (hil/space/README.md
+// "The HIL loop's signs"), the full rigid body of control/payload with the grip at the centre of
+// mass.
 class HilPayloadTask final : public rt::Task {
  public:
-  HilPayloadTask(const control::PayloadModel& model, const TeleopBus& bus, PayloadBus& out)
-      : model_(model), bus_(bus), out_(out) {}
+  HilPayloadTask(const control::PayloadModel& model, const TeleopChannels& channels,
+                 PayloadChannel& payload_channel)
+      : model_(model), channels_(channels), payload_channel_(payload_channel) {}
   [[nodiscard]] const char* name() const noexcept override { return "hil_payload"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
 
  private:
   const control::PayloadModel& model_;
-  const TeleopBus& bus_;
-  PayloadBus& out_;
+  const TeleopChannels& channels_;
+  PayloadChannel& payload_channel_;
   double dt_s_{};
   double* x_[6]{};
   double* v_[3]{};
@@ -131,23 +139,24 @@ class HilPayloadTask final : public rt::Task {
 
 class SlaveRigTask final : public rt::Task {
  public:
-  SlaveRigTask(const plant::SlaveRigModel& model, const TableBus& tables, TeleopBus& bus)
-      : model_(model), tables_(tables), bus_(bus) {}
+  SlaveRigTask(const plant::SlaveRigModel& model, const TableChannel& table_channel,
+               TeleopChannels& channels)
+      : model_(model), table_channel_(table_channel), channels_(channels) {}
   [[nodiscard]] const char* name() const noexcept override { return "slave_rig"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
   rt::Status start(const rt::CycleTime& time) noexcept override;
   // Safe stop: the arm's last velocity command ramps to zero over kSafeStopRamp_s (as the tables
-  // do, so the grip spring stays relaxed), written to bus.law as what the arm is commanded; done
-  // when the ramp is over and the arm is at rest, or at once when the arm has faulted (its drive
-  // is off). An F/T overload does not end the ramp: the arm still has to be brought to rest.
+  // do, so the grip spring stays relaxed), written to channels.law as what the arm is commanded;
+  // done when the ramp is over and the arm is at rest, or at once when the arm has faulted (its
+  // drive is off). An F/T overload does not end the ramp: the arm still has to be brought to rest.
   rt::StopProgress stopping_step(const rt::CycleTime& time) noexcept override;
 
  private:
   void publish() noexcept;
   const plant::SlaveRigModel& model_;
-  const TableBus& tables_;
-  TeleopBus& bus_;
+  const TableChannel& table_channel_;
+  TeleopChannels& channels_;
   plant::SlaveRig rig_;
   SafeStopRamp stop_ramp_;
   double* x_s_[6]{};
@@ -158,14 +167,14 @@ class SlaveRigTask final : public rt::Task {
 
 class DownlinkTask final : public rt::Task {
  public:
-  DownlinkTask(double delay_s, TeleopBus& bus) : delay_s_(delay_s), bus_(bus) {}
+  DownlinkTask(double delay_s, TeleopChannels& channels) : delay_s_(delay_s), channels_(channels) {}
   [[nodiscard]] const char* name() const noexcept override { return "downlink"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
 
  private:
   double delay_s_;
-  TeleopBus& bus_;
+  TeleopChannels& channels_;
   control::DelayLine<DownlinkSample> line_;
 };
 
@@ -181,9 +190,12 @@ class DownlinkTask final : public rt::Task {
 // plus diagnostics (mean_force_bias_N, position_error_rms_m, impulse_to_settle_Ns, ...).
 class TeleopMetricsTask final : public rt::Task {
  public:
-  TeleopMetricsTask(const TeleopMetricsConfig& config, double mass_kg, const TeleopBus& bus,
-                    const PayloadBus& payload)
-      : config_(config), mass_kg_(mass_kg), bus_(bus), payload_(payload) {}
+  TeleopMetricsTask(const TeleopMetricsConfig& config, double mass_kg,
+                    const TeleopChannels& channels, const PayloadChannel& payload_channel)
+      : config_(config),
+        mass_kg_(mass_kg),
+        channels_(channels),
+        payload_channel_(payload_channel) {}
   [[nodiscard]] const char* name() const noexcept override { return "teleop_metrics"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
@@ -192,8 +204,8 @@ class TeleopMetricsTask final : public rt::Task {
  private:
   TeleopMetricsConfig config_;
   double mass_kg_;
-  const TeleopBus& bus_;
-  const PayloadBus& payload_;
+  const TeleopChannels& channels_;
+  const PayloadChannel& payload_channel_;
   double dt_s_{};
   std::uint64_t samples_{};
   double max_force_N_{};

@@ -39,7 +39,8 @@ void FtSensor::reset() noexcept {
   fault_.clear();
 }
 
-rt::Status FtSensor::measure(const Vector6& wrench_S, Vector6& reading) noexcept {
+rt::Status FtSensor::measure(const control::Wrench6& wrench_S,
+                             control::Wrench6& reading_S) noexcept {
   for (int i = 0; i < 6; ++i) {
     if (!(std::abs(wrench_S(i)) <= model_.range(i))) {  // also catches NaN
       fault_.set("F/T sensor overload: %s = %.4g %s exceeds the range +-%.4g %s", kAxis[i],
@@ -54,7 +55,7 @@ rt::Status FtSensor::measure(const Vector6& wrench_S, Vector6& reading) noexcept
     value += model_.noise_std(i) * noise_.normal();
     if (model_.resolution(i) > 0.0)
       value = model_.resolution(i) * std::nearbyint(value / model_.resolution(i));
-    reading(i) = value;
+    reading_S(i) = value;
   }
   return rt::Status::kOk;
 }

@@ -11,17 +11,18 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "control/math/vector6.h"
 #include "plant/rig/seeded_noise.h"
 #include "rt/core/status.h"
 
 namespace moth::plant {
 
 struct FtSensorModel {
-  using Vector6 = Eigen::Matrix<double, 6, 1>;
-  Vector6 bias{Vector6::Zero()};          // [N; Nm]
-  Vector6 noise_std{Vector6::Zero()};     // [N; Nm], standard deviation per sample
-  Vector6 resolution{Vector6::Zero()};    // [N; Nm], one count; 0: not quantised
-  Vector6 range{Vector6::Constant(1e9)};  // [N; Nm], |true wrench| above it: overload fault
+  control::Wrench6 bias{control::Wrench6::Zero()};        // [N; Nm]
+  control::Vector6 noise_std{control::Vector6::Zero()};   // [N; Nm], standard deviation per sample
+  control::Vector6 resolution{control::Vector6::Zero()};  // [N; Nm], one count; 0: not quantised
+  control::Vector6 range{
+      control::Vector6::Constant(1e9)};  // [N; Nm], |true wrench| above: overload
   std::uint64_t seed{1};
 };
 
@@ -31,13 +32,12 @@ void validate(const FtSensorModel& model);
 
 class FtSensor {
  public:
-  using Vector6 = Eigen::Matrix<double, 6, 1>;
-
   void configure(const FtSensorModel& model);  // throws on a bad model
   void reset() noexcept;                       // the noise sequence restarts from the seed
 
-  // One sample of `wrench_S` into `reading`. kFault (reading untouched) on an overload.
-  [[nodiscard]] rt::Status measure(const Vector6& wrench_S, Vector6& reading) noexcept;
+  // One sample of `wrench_S` into `reading_S`. kFault (reading untouched) on an overload.
+  [[nodiscard]] rt::Status measure(const control::Wrench6& wrench_S,
+                                   control::Wrench6& reading_S) noexcept;
 
   [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
 

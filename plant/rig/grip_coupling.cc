@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "plant/rig/rig_pose.h"
+#include "control/math/pose6.h"
 
 namespace moth::plant {
 
@@ -23,20 +23,20 @@ void validate(const GripCouplingModel& model) {
   }
 }
 
-Eigen::Matrix<double, 6, 1> grip_wrench_W(const GripCouplingModel& model,
-                                          const Eigen::Vector3d& hand_position_m,
-                                          const Eigen::Quaterniond& hand_orientation,
-                                          const Eigen::Matrix<double, 6, 1>& hand_velocity,
-                                          const Eigen::Matrix<double, 6, 1>& grip_pose,
-                                          const Eigen::Matrix<double, 6, 1>& grip_rate) noexcept {
-  const Eigen::Vector3d rpy = grip_pose.tail<3>();
-  const Eigen::Quaterniond grip_orientation = rigpose::quat_of_rpy(rpy);
-  Eigen::Matrix<double, 6, 1> deflection;
-  deflection.head<3>() = hand_position_m - grip_pose.head<3>();
-  deflection.tail<3>() = rigpose::rotation_difference(hand_orientation, grip_orientation);
-  Eigen::Matrix<double, 6, 1> rate;
-  rate.head<3>() = hand_velocity.head<3>() - grip_rate.head<3>();
-  rate.tail<3>() = hand_velocity.tail<3>() - rigpose::omega_of_rpy_rate(rpy, grip_rate.tail<3>());
+control::Wrench6 grip_wrench_W(const GripCouplingModel& model,
+                               const Eigen::Vector3d& hand_position_W_m,
+                               const Eigen::Quaterniond& hand_orientation_W,
+                               const control::Twist6& hand_twist_W,
+                               const control::Pose6& grip_pose_W,
+                               const control::PoseRate6& grip_rate_W) noexcept {
+  const Eigen::Vector3d rpy = grip_pose_W.tail<3>();
+  const Eigen::Quaterniond grip_orientation_W = control::quat_of_rpy(rpy);
+  control::Vector6 deflection;  // [m; rad], rotation vector
+  deflection.head<3>() = hand_position_W_m - grip_pose_W.head<3>();
+  deflection.tail<3>() = control::rotation_difference(hand_orientation_W, grip_orientation_W);
+  control::Twist6 rate;  // hand twist minus grip twist
+  rate.head<3>() = hand_twist_W.head<3>() - grip_rate_W.head<3>();
+  rate.tail<3>() = hand_twist_W.tail<3>() - control::omega_of_rpy_rate(rpy, grip_rate_W.tail<3>());
   return model.stiffness.cwiseProduct(deflection) + model.damping.cwiseProduct(rate);
 }
 

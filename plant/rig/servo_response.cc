@@ -1,14 +1,13 @@
 #include "plant/rig/servo_response.h"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace moth::plant {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 [[noreturn]] void bad(const char* where, const char* field, const char* expected, double got) {
   std::ostringstream out;
@@ -68,7 +67,7 @@ double effective_delay_s(const ServoResponseModel& model) noexcept {
       return model.transport_delay_s + model.time_constant_s;
     case ServoResponseModel::Dynamics::kSecondOrder:
       return model.transport_delay_s +
-             2.0 * model.damping_ratio / (2.0 * kPi * model.natural_frequency_hz);
+             2.0 * model.damping_ratio / (2.0 * std::numbers::pi * model.natural_frequency_hz);
     case ServoResponseModel::Dynamics::kNone:
       break;
   }
@@ -101,7 +100,7 @@ void ServoAxis::configure(const ServoResponseModel& model, double period_s) {
     a(0, 0) = -1.0 / model.time_constant_s;
     b(0) = 1.0 / model.time_constant_s;
   } else if (dynamics_ == ServoResponseModel::Dynamics::kSecondOrder) {
-    const double wn = 2.0 * kPi * model.natural_frequency_hz;
+    const double wn = 2.0 * std::numbers::pi * model.natural_frequency_hz;
     a << 0.0, 1.0, -wn * wn, -2.0 * model.damping_ratio * wn;
     b << 0.0, wn * wn;
   }

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "plant/rig/rig_pose.h"
+#include "control/math/pose6.h"
 
 namespace moth::plant {
 namespace {
@@ -41,18 +41,18 @@ void SlaveArm::configure(const SlaveArmModel& model, double period_s) {
     decay_ = 0.0;
     lag_integral_s_ = 0.0;
   }
-  reset(Vector6::Zero());
+  reset(control::Pose6::Zero());
 }
 
-void SlaveArm::reset(const Vector6& pose) noexcept {
+void SlaveArm::reset(const control::Pose6& pose) noexcept {
   position_m_ = pose.head<3>();
-  orientation_ = rigpose::quat_of_rpy(pose.tail<3>());
+  orientation_ = control::quat_of_rpy(pose.tail<3>());
   pose_ = pose;
   velocity_.setZero();
   fault_.clear();
 }
 
-rt::Status SlaveArm::step(const Vector6& velocity_command) noexcept {
+rt::Status SlaveArm::step(const control::Twist6& velocity_command) noexcept {
   if (faulted()) return rt::Status::kFault;
   for (int i = 0; i < 6; ++i) {
     if (!(std::abs(velocity_command(i)) <= model_.max_speed(i))) {  // also catches NaN
@@ -62,13 +62,13 @@ rt::Status SlaveArm::step(const Vector6& velocity_command) noexcept {
     }
   }
   // Exact integral of v over the period, then the velocity at its end.
-  const Vector6 travelled =
+  const control::Vector6 travelled =  // [m; rad], rotation vector
       velocity_command * period_s_ + (velocity_ - velocity_command) * lag_integral_s_;
   velocity_ = velocity_command + (velocity_ - velocity_command) * decay_;
   position_m_ += travelled.head<3>();
-  orientation_ = (rigpose::quat_exp(travelled.tail<3>()) * orientation_).normalized();
+  orientation_ = (control::quat_exp(travelled.tail<3>()) * orientation_).normalized();
   pose_.head<3>() = position_m_;
-  pose_.tail<3>() = rigpose::rpy_of(orientation_);
+  pose_.tail<3>() = control::rpy_of(orientation_);
   return rt::Status::kOk;
 }
 

@@ -17,14 +17,15 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "control/math/vector6.h"
 #include "rt/core/status.h"
 
 namespace moth::plant {
 
 struct SlaveArmModel {
   double time_constant_s{0.01};  // T of the velocity servo; 0: v = v_c exactly
-  Eigen::Matrix<double, 6, 1> max_speed{
-      (Eigen::Matrix<double, 6, 1>() << 0.25, 0.25, 0.25, 1.0, 1.0, 1.0).finished()};  // m/s, rad/s
+  control::Vector6 max_speed{
+      (control::Vector6() << 0.25, 0.25, 0.25, 1.0, 1.0, 1.0).finished()};  // m/s, rad/s
 };
 
 // Throws std::invalid_argument naming the field on a negative or non-finite time constant or a
@@ -33,21 +34,19 @@ void validate(const SlaveArmModel& model);
 
 class SlaveArm {
  public:
-  using Vector6 = Eigen::Matrix<double, 6, 1>;
-
   void configure(const SlaveArmModel& model, double period_s);  // throws on a bad model/period
   // At rest at `pose` ([x y z roll pitch yaw]), fault cleared. RT-safe.
-  void reset(const Vector6& pose) noexcept;
+  void reset(const control::Pose6& pose) noexcept;
 
   // One period with the command v_c = [v; omega] (world frame) held. kFault: fault_reason().
-  [[nodiscard]] rt::Status step(const Vector6& velocity_command) noexcept;
+  [[nodiscard]] rt::Status step(const control::Twist6& velocity_command) noexcept;
 
   // x_s: [p; roll pitch yaw] and the hand's orientation.
-  [[nodiscard]] const Vector6& pose() const noexcept { return pose_; }
+  [[nodiscard]] const control::Pose6& pose() const noexcept { return pose_; }
   [[nodiscard]] const Eigen::Vector3d& position_m() const noexcept { return position_m_; }
   [[nodiscard]] const Eigen::Quaterniond& orientation() const noexcept { return orientation_; }
   // v_s = [v; omega], world frame.
-  [[nodiscard]] const Vector6& velocity() const noexcept { return velocity_; }
+  [[nodiscard]] const control::Twist6& velocity() const noexcept { return velocity_; }
   [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
   [[nodiscard]] bool faulted() const noexcept { return !fault_.empty(); }
 
@@ -58,8 +57,8 @@ class SlaveArm {
   double lag_integral_s_{0.0};  // T (1 - a)
   Eigen::Vector3d position_m_{Eigen::Vector3d::Zero()};
   Eigen::Quaterniond orientation_{Eigen::Quaterniond::Identity()};
-  Vector6 pose_{Vector6::Zero()};
-  Vector6 velocity_{Vector6::Zero()};
+  control::Pose6 pose_{control::Pose6::Zero()};
+  control::Twist6 velocity_{control::Twist6::Zero()};
   rt::FaultText fault_;
 };
 

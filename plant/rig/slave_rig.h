@@ -13,6 +13,7 @@
 // period, as with a sensor latched on SYNC.
 #include <Eigen/Core>
 
+#include "control/math/vector6.h"
 #include "plant/rig/ft_sensor.h"
 #include "plant/rig/grip_coupling.h"
 #include "plant/rig/slave_arm.h"
@@ -28,34 +29,33 @@ struct SlaveRigModel {
 
 class SlaveRig {
  public:
-  using Vector6 = Eigen::Matrix<double, 6, 1>;
-
   // Validates every part. Throws std::invalid_argument naming the field.
   void configure(const SlaveRigModel& model, double period_s);
   // At rest: the hand and the grip at `pose`, the spring relaxed, a first reading taken.
-  void reset(const Vector6& pose) noexcept;
+  void reset(const control::Pose6& pose) noexcept;
 
   // One period. grip_pose / grip_rate: where the tables actually hold the grip now and the time
   // derivative of that pose (TableServo::actual_pose / actual_velocity). kFault: fault_reason().
-  [[nodiscard]] rt::Status step(const Vector6& arm_velocity_command, const Vector6& grip_pose,
-                                const Vector6& grip_rate) noexcept;
+  [[nodiscard]] rt::Status step(const control::Twist6& arm_velocity_command,
+                                const control::Pose6& grip_pose,
+                                const control::PoseRate6& grip_rate) noexcept;
 
   [[nodiscard]] const SlaveArm& arm() const noexcept { return arm_; }
   // The F/T reading, sensor frame (turns with the grip) [N; Nm].
-  [[nodiscard]] const Vector6& ft_reading_S() const noexcept { return reading_S_; }
+  [[nodiscard]] const control::Wrench6& ft_reading_S() const noexcept { return reading_S_; }
   // The wrench the sensor carries, world frame, before the sensor's errors (for the logs).
-  [[nodiscard]] const Vector6& true_wrench_W() const noexcept { return wrench_W_; }
+  [[nodiscard]] const control::Wrench6& true_wrench_W() const noexcept { return wrench_W_; }
   [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
 
  private:
-  [[nodiscard]] rt::Status sample_sensor(const Vector6& grip_pose,
-                                         const Vector6& grip_rate) noexcept;
+  [[nodiscard]] rt::Status sample_sensor(const control::Pose6& grip_pose,
+                                         const control::PoseRate6& grip_rate) noexcept;
 
   GripCouplingModel grip_;
   SlaveArm arm_;
   FtSensor ft_;
-  Vector6 wrench_W_{Vector6::Zero()};
-  Vector6 reading_S_{Vector6::Zero()};
+  control::Wrench6 wrench_W_{control::Wrench6::Zero()};
+  control::Wrench6 reading_S_{control::Wrench6::Zero()};
   rt::FaultText fault_;
 };
 

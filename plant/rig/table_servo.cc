@@ -53,10 +53,10 @@ void TableServo::configure(const TableServoModel& model, double period_s) {
   for (int i = 0; i < 2; ++i) axes_[i].configure(model.xy_response, period_s);
   for (int i = 2; i < 8; ++i) axes_[i].configure(model.hexa_response, period_s);
   configured_ = true;
-  reset(Pose6::Zero());
+  reset(control::Pose6::Zero());
 }
 
-void TableServo::reset(const Pose6& pose) noexcept {
+void TableServo::reset(const control::Pose6& pose) noexcept {
   axes_[0].reset(pose(0));
   axes_[1].reset(pose(1));
   axes_[2].reset(0.0);
@@ -72,7 +72,7 @@ void TableServo::reset(const Pose6& pose) noexcept {
   fault_.clear();
 }
 
-rt::Status TableServo::step(const Pose6& command) noexcept {
+rt::Status TableServo::step(const control::Pose6& command) noexcept {
   if (!configured_) {
     fault_.set("table servo stepped before configure()");
     return rt::Status::kFault;

@@ -22,13 +22,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "control/math/vector6.h"
 #include "plant/rig/servo_response.h"
 #include "rt/core/status.h"
 
 namespace moth::plant {
-
-using Vector6 = Eigen::Matrix<double, 6, 1>;
-using Pose6 = Eigen::Matrix<double, 6, 1>;  // [x y z roll pitch yaw] (m, rad)
 
 struct TableServoModel {
   // X-Y table: axes x, y (m), absolute in the rig frame.
@@ -38,9 +36,11 @@ struct TableServoModel {
   Eigen::Vector2d xy_max_speed_mps{0.5, 0.5};
   // HEXA table: [x y z roll pitch yaw] (m, rad) relative to its home on the X-Y carriage.
   ServoResponseModel hexa_response;
-  Vector6 hexa_min{(Vector6() << -0.1, -0.1, -0.1, -0.26, -0.26, -0.26).finished()};
-  Vector6 hexa_max{(Vector6() << 0.1, 0.1, 0.1, 0.26, 0.26, 0.26).finished()};
-  Vector6 hexa_max_speed{(Vector6() << 0.2, 0.2, 0.2, 0.5, 0.5, 0.5).finished()};  // m/s, rad/s
+  control::Vector6 hexa_min{
+      (control::Vector6() << -0.1, -0.1, -0.1, -0.26, -0.26, -0.26).finished()};
+  control::Vector6 hexa_max{(control::Vector6() << 0.1, 0.1, 0.1, 0.26, 0.26, 0.26).finished()};
+  control::Vector6 hexa_max_speed{
+      (control::Vector6() << 0.2, 0.2, 0.2, 0.5, 0.5, 0.5).finished()};  // m/s, rad/s
 };
 
 // Throws std::invalid_argument naming the field on min >= max, a non-positive speed limit, or a
@@ -52,18 +52,20 @@ class TableServo {
   // Sizes the transport-delay history for `period_s`. Throws on a bad model or period.
   void configure(const TableServoModel& model, double period_s);
   // At rest at `pose` (history filled with it), fault cleared. Allocation-free.
-  void reset(const Pose6& pose) noexcept;
+  void reset(const control::Pose6& pose) noexcept;
 
   // One period: `command` is the pose wanted at the end of this period. Checks the command's
   // limits and speed, advances both tables, checks the actual pose. kFault: fault_reason().
-  [[nodiscard]] rt::Status step(const Pose6& command) noexcept;
+  [[nodiscard]] rt::Status step(const control::Pose6& command) noexcept;
 
-  [[nodiscard]] const Pose6& actual_pose() const noexcept { return actual_pose_; }
+  [[nodiscard]] const control::Pose6& actual_pose() const noexcept { return actual_pose_; }
   // d/dt of actual_pose() ([x y z] m/s and roll-pitch-yaw rates rad/s).
-  [[nodiscard]] const Vector6& actual_velocity() const noexcept { return actual_velocity_; }
-  [[nodiscard]] const Pose6& last_command() const noexcept { return command_; }
+  [[nodiscard]] const control::PoseRate6& actual_velocity() const noexcept {
+    return actual_velocity_;
+  }
+  [[nodiscard]] const control::Pose6& last_command() const noexcept { return command_; }
   [[nodiscard]] const Eigen::Vector2d& xy_actual_m() const noexcept { return xy_actual_m_; }
-  [[nodiscard]] const Pose6& hexa_actual() const noexcept { return hexa_actual_; }
+  [[nodiscard]] const control::Pose6& hexa_actual() const noexcept { return hexa_actual_; }
   [[nodiscard]] bool faulted() const noexcept { return !fault_.empty(); }
   [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
   [[nodiscard]] const TableServoModel& model() const noexcept { return model_; }
@@ -80,11 +82,11 @@ class TableServo {
   bool configured_{};
   // One response per axis: 0-1 the X-Y table, 2-7 the HEXA.
   ServoAxis axes_[8];
-  Pose6 command_{Pose6::Zero()};
-  Pose6 actual_pose_{Pose6::Zero()};
-  Vector6 actual_velocity_{Vector6::Zero()};
+  control::Pose6 command_{control::Pose6::Zero()};
+  control::Pose6 actual_pose_{control::Pose6::Zero()};
+  control::PoseRate6 actual_velocity_{control::PoseRate6::Zero()};
   Eigen::Vector2d xy_actual_m_{Eigen::Vector2d::Zero()};
-  Pose6 hexa_actual_{Pose6::Zero()};
+  control::Pose6 hexa_actual_{control::Pose6::Zero()};
   std::uint64_t steps_{};
   rt::FaultText fault_;
 };

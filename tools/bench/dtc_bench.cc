@@ -66,7 +66,7 @@ void BM_TableServoStep(benchmark::State& state) {
   model.hexa_response.time_constant_s = 0.001;
   plant::TableServo servo;
   servo.configure(model, 0.001);
-  plant::Pose6 command = plant::Pose6::Zero();
+  control::Pose6 command = control::Pose6::Zero();
   long k = 0;
   for (auto _ : state) {
     command(0) = 0.01 * std::sin(1e-3 * static_cast<double>(++k));

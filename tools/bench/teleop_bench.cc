@@ -61,7 +61,7 @@ void BM_DelayLine5s(benchmark::State& state) {
   line.configure(5.0, 0.001, hil::UplinkSample{});
   hil::UplinkSample in;
   for (auto _ : state) {
-    in.master_force_N(0) += 1.0;
+    in.master_force_W_N(0) += 1.0;
     benchmark::DoNotOptimize(line.push(in));
   }
 }

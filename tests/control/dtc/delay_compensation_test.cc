@@ -5,16 +5,15 @@
 
 #include <cmath>
 #include <deque>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 #include "rt/core/alloc_guard.h"
 
 namespace moth::control {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 PayloadModel payload_4500() {  // thesis Table 2.3
   PayloadModel model;
@@ -95,9 +94,9 @@ TEST(DelayCompensation, EachTableGetsItsOwnHorizon) {
 // transport delay of n samples has put the table. Returns the CoR |v_out| / |v_in|.
 double cor_through_delay(int delay_samples, bool compensate) {
   PayloadModel payload;
-  payload.mass_kg = 300.0;  // DESIGN.md's check: 300 kg, 3 Hz contact
+  payload.mass_kg = 300.0;  // the CoR check of control/dtc/README.md: 300 kg, 3 Hz contact
   payload.inertia_B_kgm2 = Eigen::Vector3d(2.0, 2.0, 2.0).asDiagonal();
-  const double wn = 2 * kPi * 3.0;
+  const double wn = 2 * std::numbers::pi * 3.0;
   const double k = payload.mass_kg * wn * wn;
   const double dt = 0.001;
   PayloadState state;
@@ -129,16 +128,16 @@ TEST(DelayCompensation, RemovesTheEnergyADelayInjects) {
   // Uncompensated: exp(pi*wn*tau/2) (first order in wn*tau; the neglected terms are ~(wn*tau)^2
   // of the exponent, below 0.5 % at 10 ms). Compensated: 1 within 1 % (the residual is third
   // order in tau plus the force change over the prediction).
-  const double wn = 2 * kPi * 3.0;
+  const double wn = 2 * std::numbers::pi * 3.0;
   for (const int n : {3, 10}) {
     const double tau = n * 0.001;
-    const double predicted = std::exp(kPi * wn * tau / 2);
+    const double predicted = std::exp(std::numbers::pi * wn * tau / 2);
     const double cor_off = cor_through_delay(n, false);
     const double cor_on = cor_through_delay(n, true);
     EXPECT_NEAR(cor_off, predicted, 0.005 * predicted) << "n=" << n;
     EXPECT_NEAR(cor_on, 1.0, 0.01) << "n=" << n;
   }
-  EXPECT_NEAR(cor_through_delay(3, false), 1.093, 0.001);  // DESIGN.md: 1.093 at 3 ms
+  EXPECT_NEAR(cor_through_delay(3, false), 1.093, 0.001);  // exp(pi*wn*tau/2) at 3 ms
   EXPECT_NEAR(cor_through_delay(0, false), 1.0, 1e-3);     // the loop itself adds no energy
 }
 

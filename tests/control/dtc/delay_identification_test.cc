@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -13,7 +14,6 @@
 namespace moth::control {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDt = 0.001;
 
 // Chirp 0.2 -> 8 Hz over `duration_s`, amplitude 2 mm: the calibration's excitation.
@@ -23,7 +23,7 @@ std::vector<double> chirp(double duration_s) {
   const double f0 = 0.2, f1 = 8.0;
   for (int k = 0; k < n; ++k) {
     const double t = k * kDt;
-    const double phase = 2 * kPi * (f0 * t + 0.5 * (f1 - f0) / duration_s * t * t);
+    const double phase = 2 * std::numbers::pi * (f0 * t + 0.5 * (f1 - f0) / duration_s * t * t);
     u[k] = 0.002 * std::sin(phase);
   }
   return u;

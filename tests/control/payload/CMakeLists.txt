@@ -1,2 +1,1 @@
 moth_add_test(control_payload_dynamics_test SOURCES payload_dynamics_test.cc LIBS moth_control_payload LABELS unit)
-moth_add_test(control_payload_pose6_test SOURCES pose6_test.cc LIBS moth_control_payload LABELS unit)

@@ -5,15 +5,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "control/math/pose6.h"
 #include "rt/core/alloc_guard.h"
 
 namespace moth::control {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 PayloadModel asymmetric_body() {
   // A 3000 kg box-like body with well separated principal moments (I1 < I2 < I3), rotated so
@@ -169,8 +169,8 @@ TEST(PayloadDynamics, AxisymmetricBodyFollowsEulerSolution) {
     max_nutation_err = std::max(max_nutation_err, std::abs(e3_W.dot(lhat) - cos_nutation));
     const double angle = std::atan2(e3_W.dot(v), e3_W.dot(u));
     double d = angle - last_angle;
-    if (d > kPi) d -= 2 * kPi;
-    if (d < -kPi) d += 2 * kPi;
+    if (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    if (d < -std::numbers::pi) d += 2 * std::numbers::pi;
     swept_rad += d;
     last_angle = angle;
   }
@@ -280,6 +280,24 @@ TEST(PayloadDynamics, StepDoesNotAllocate) {
                 linear_momentum_W_Ns(model, state).norm();
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(PayloadDynamics, PoseAndTwistAreTheThesisXAndV) {
+  // x = [p_WB; rpy(q_WB)], v = [v_WB_W; R_WB w_B] (control/math/pose6.h conventions).
+  PayloadState state;
+  state.p_WB_m << 1.0, -2.0, 0.5;
+  state.quat_WB = quat_of_rpy(Eigen::Vector3d(0.8, -0.6, 2.0));
+  state.v_WB_W_mps << 0.1, 0.2, 0.3;
+  const Eigen::Vector3d omega_W(0.4, -0.7, 0.9);
+  state.w_WB_B_radps = state.quat_WB.conjugate() * omega_W;
+  rt::AllocationCounter counter;
+  const Pose6 x = pose6_of(state);
+  const Twist6 v = twist6_of(state);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(x.head<3>() == state.p_WB_m);
+  EXPECT_LT((x.tail<3>() - Eigen::Vector3d(0.8, -0.6, 2.0)).norm(), 1e-12);  // round trip
+  EXPECT_TRUE(v.head<3>() == state.v_WB_W_mps);
+  EXPECT_LT((v.tail<3>() - omega_W).norm(), 1e-14);  // two rotations of O(1): ~1e-16 each
 }
 
 std::string error_of(const PayloadModel& model) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include "hil/catalog/catalog.h"
@@ -36,7 +37,7 @@ TEST(TableCalibrationScenario, IdentifiesEachTablesDelayWithinFivePercent) {
   std::printf("HEXA:      identified %.6f s, true %.6f s (%+.3f %%)\n", hexa, hexa_true,
               out.metrics.at("hexa_delay_error_percent"));
   // The truth of config/rig/tables.yaml: 2 ms + 2*0.7/(2 pi 40 Hz), and 2 ms + 1 ms.
-  EXPECT_NEAR(xy_true, 0.002 + 1.4 / (2 * M_PI * 40.0), 1e-12);
+  EXPECT_NEAR(xy_true, 0.002 + 1.4 / (2 * std::numbers::pi * 40.0), 1e-12);
   EXPECT_NEAR(hexa_true, 0.003, 1e-12);
   // The criterion is 5 %. With 1 um noise against a 2 mm chirp the fit's bias is far
   // smaller (the unit tests of the fit show < 0.1 %); 1 % here would catch a regression.
@@ -64,7 +65,7 @@ TEST(TableCalibrationScenario, ShippedDelayFileMatchesTheCalibration) {
   // config/rig/table-delay.yaml is the committed output of the calibration run; if the tables
   // or the fit change, it must be regenerated (moth run table-delay-calibration.yaml).
   const TableDelayRecord shipped = read_table_delay_file(kConfig + "/rig/table-delay.yaml");
-  EXPECT_NEAR(shipped.xy_delay_s, 0.002 + 1.4 / (2 * M_PI * 40.0), 0.01 * 0.00757);
+  EXPECT_NEAR(shipped.xy_delay_s, 0.002 + 1.4 / (2 * std::numbers::pi * 40.0), 0.01 * 0.00757);
   EXPECT_NEAR(shipped.hexa_delay_s, 0.003, 0.01 * 0.003);
 }
 

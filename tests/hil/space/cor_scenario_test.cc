@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "hil/catalog/catalog.h"
 #include "hil/scenario/run_stepped.h"
@@ -44,7 +45,9 @@ TEST(CorScenario, UncompensatedMatchesTheDelayTheory) {
   EXPECT_EQ(r.contacts, 1.0);
   EXPECT_EQ(r.ideal, 1.0);
   // exp(pi*wn*tau/2) with tau = 7.57 ms, wn = 2 pi 3 Hz.
-  EXPECT_NEAR(r.predicted, std::exp(M_PI * 2 * M_PI * 3.0 * (0.002 + 1.4 / (2 * M_PI * 40)) / 2),
+  EXPECT_NEAR(r.predicted,
+              std::exp(std::numbers::pi * 2 * std::numbers::pi * 3.0 *
+                       (0.002 + 1.4 / (2 * std::numbers::pi * 40)) / 2),
               1e-12);
   // Within 2 % of the theory (the formula is first order in wn*tau = 0.14; the neglected
   // terms and the second-order servo's extra phase give ~0.5 %).
@@ -62,7 +65,8 @@ TEST(CorScenario, CompensatedIsWithinOnePercentOfIdeal) {
 }
 
 TEST(CorScenario, DesignCheckThreeMillisecondsGives1093) {
-  // DESIGN.md: m = 300 kg, 3 Hz contact, 3 ms delay -> 1.093 (published 1.0928). The HEXA of
+  // The CoR check (control/dtc/README.md, "Table response delay and the CoR"): m = 300 kg, 3 Hz
+  // contact, 3 ms delay -> exp(pi*wn*tau/2) = 1.093 (published 1.0928). The HEXA of
   // config/rig/tables.yaml has exactly 3 ms (2 ms transport + 1 ms lag): throw along z.
   const CorResult r = run_cor(
       space_test::scenario_copy("cor-uncompensated.yaml", "cor-z.yaml", {{"axis: x", "axis: z"}}));

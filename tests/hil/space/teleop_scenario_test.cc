@@ -106,7 +106,8 @@ TEST(SpaceHil, Hils2PredictsTheSlaveThroughAFiveSecondDelay) {
 }
 
 TEST(SpaceHil, WithoutDelayCompensationTheStiffUnmitigatedLoopGainsEnergy) {
-  // Why the tables' response delay must be compensated ([55], DESIGN.md): in ff-off the slave
+  // Why the tables' response delay must be compensated ([55]; control/dtc/README.md, "Table
+  // response delay and the CoR"): a delay tau acts as a negative damping k*tau. In ff-off the slave
   // holds the grip through K_ft = 5e4 N/m with D_ft = 300 Ns/m, and the tables' 7.57 ms delay
   // acts as a negative damping K_ft tau = 378 Ns/m > D_ft. Uncompensated, the payload's
   // oscillation grows until the F/T sensor overloads; ff-off.yaml (compensated) runs clean.

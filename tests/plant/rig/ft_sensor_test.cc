@@ -13,7 +13,7 @@
 namespace moth::plant {
 namespace {
 
-using Vector6 = FtSensor::Vector6;
+using control::Vector6;
 using ::testing::HasSubstr;
 
 TEST(GripCoupling, IsKftTimesDeflectionPlusDftTimesRelativeVelocity) {

@@ -11,7 +11,7 @@
 namespace moth::plant {
 namespace {
 
-using Vector6 = SlaveArm::Vector6;
+using control::Vector6;
 using ::testing::HasSubstr;
 
 constexpr double kDt = 0.001;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -13,7 +14,8 @@
 namespace moth::plant {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using control::Pose6;
+
 constexpr double kDt = 0.001;
 
 ServoResponseModel pure_delay(double delay_s) {
@@ -80,7 +82,7 @@ TEST(ServoAxis, RampLagsByTheEffectiveDelay) {
   EXPECT_NEAR(effective_delay_s(r1), 0.0035, 1e-15);
   EXPECT_NEAR(ramp_lag_s(r1), 0.0035, 1e-10);
   const ServoResponseModel r2 = second_order(0.002, 40.0, 0.7);
-  EXPECT_NEAR(effective_delay_s(r2), 0.002 + 1.4 / (2 * kPi * 40.0), 1e-15);
+  EXPECT_NEAR(effective_delay_s(r2), 0.002 + 1.4 / (2 * std::numbers::pi * 40.0), 1e-15);
   EXPECT_NEAR(ramp_lag_s(r2), effective_delay_s(r2), 1e-10);
 }
 
@@ -91,7 +93,7 @@ void expect_frequency_response(const ServoResponseModel& response, std::complex<
                                double f_hz) {
   ServoAxis axis;
   axis.configure(response, kDt);
-  const double w = 2 * kPi * f_hz;
+  const double w = 2 * std::numbers::pi * f_hz;
   const std::complex<double> h =
       g * std::exp(std::complex<double>(0, -w * response.transport_delay_s));
   double worst = 0.0;
@@ -108,10 +110,10 @@ void expect_frequency_response(const ServoResponseModel& response, std::complex<
 
 TEST(ServoAxis, SineResponseMatchesTransferFunction) {
   for (const double f : {1.0, 3.0, 8.0}) {
-    const double w = 2 * kPi * f;
+    const double w = 2 * std::numbers::pi * f;
     const std::complex<double> s(0, w);
     expect_frequency_response(first_order(0.002, 0.001), 1.0 / (1.0 + s * 0.001), f);
-    const double wn = 2 * kPi * 40.0;
+    const double wn = 2 * std::numbers::pi * 40.0;
     expect_frequency_response(second_order(0.0013, 40.0, 0.7),
                               wn * wn / (s * s + 2 * 0.7 * wn * s + wn * wn), f);
   }
@@ -146,7 +148,7 @@ TEST(TableServo, SplitsTranslationToXyAndTheRestToHexa) {
 TEST(TableServo, ReportsTheTruthTheCalibrationMustFind) {
   TableServo servo;
   servo.configure(rig_model(), kDt);
-  EXPECT_NEAR(servo.xy_delay_s(), 0.002 + 1.4 / (2 * kPi * 40.0), 1e-15);
+  EXPECT_NEAR(servo.xy_delay_s(), 0.002 + 1.4 / (2 * std::numbers::pi * 40.0), 1e-15);
   EXPECT_NEAR(servo.hexa_delay_s(), 0.003, 1e-15);
 }
 
@@ -266,8 +268,8 @@ TEST(TableServo, StepDoesNotAllocate) {
 }
 
 TEST(TableServo, FaultPathDoesNotAllocate) {
-  // The error path runs exactly when timing is worst (STYLE.md): formatting the reason into the
-  // fixed fault text must not touch the heap either.
+  // The error path runs on the RT cycle too (rt/README.md, "The cycle"), and exactly when timing
+  // is worst: formatting the reason into the fixed fault text must not touch the heap either.
   TableServo servo;
   servo.configure(rig_model(), kDt);
   Pose6 command = Pose6::Zero();

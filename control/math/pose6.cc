@@ -1,4 +1,4 @@
-#include "control/payload/pose6.h"
+#include "control/math/pose6.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,20 +21,6 @@ Eigen::Quaterniond quat_of_rpy(const Eigen::Vector3d& rpy_rad) noexcept {
                             Eigen::AngleAxisd(rpy_rad(0), Eigen::Vector3d::UnitX()));
 }
 
-Pose6 pose6_of(const PayloadState& state) noexcept {
-  Pose6 x;
-  x.head<3>() = state.p_WB_m;
-  x.tail<3>() = rpy_of(state.quat_WB);
-  return x;
-}
-
-Vector6 twist6_of(const PayloadState& state) noexcept {
-  Vector6 v;
-  v.head<3>() = state.v_WB_W_mps;
-  v.tail<3>() = angular_velocity_W_radps(state);
-  return v;
-}
-
 Eigen::Matrix3d rpy_rate_to_omega(const Eigen::Vector3d& rpy_rad) noexcept {
   // omega_W = yaw_dot*ez + Rz*(pitch_dot*ey) + Rz*Ry*(roll_dot*ex).
   const double cp = std::cos(rpy_rad(1));
@@ -48,14 +34,23 @@ Eigen::Matrix3d rpy_rate_to_omega(const Eigen::Vector3d& rpy_rad) noexcept {
   return T;
 }
 
-Eigen::Matrix<double, 6, 6> b_matrix(const Pose6& x) noexcept {
-  Eigen::Matrix<double, 6, 6> B = Eigen::Matrix<double, 6, 6>::Zero();
+Eigen::Vector3d omega_of_rpy_rate(const Eigen::Vector3d& rpy_rad,
+                                  const Eigen::Vector3d& rpy_rate_radps) noexcept {
+  // T(rpy) * rpy_rate written out (no products with T's zeros).
+  const double cp = std::cos(rpy_rad(1)), sp = std::sin(rpy_rad(1));
+  const double cy = std::cos(rpy_rad(2)), sy = std::sin(rpy_rad(2));
+  const Eigen::Vector3d& r = rpy_rate_radps;
+  return {cy * cp * r(0) - sy * r(1), sy * cp * r(0) + cy * r(1), -sp * r(0) + r(2)};
+}
+
+Matrix6 b_matrix(const Pose6& x) noexcept {
+  Matrix6 B = Matrix6::Zero();
   B.topLeftCorner<3, 3>().setIdentity();
   B.bottomRightCorner<3, 3>() = rpy_rate_to_omega(x.tail<3>());
   return B;
 }
 
-bool x_dot_of(const Pose6& x, const Vector6& v, Vector6& x_dot, double min_cos_pitch) noexcept {
+bool x_dot_of(const Pose6& x, const Twist6& v, PoseRate6& x_dot, double min_cos_pitch) noexcept {
   const double cp = std::cos(x(4));
   if (std::abs(cp) < min_cos_pitch) return false;
   const double sp = std::sin(x(4));
@@ -73,6 +68,24 @@ bool x_dot_of(const Pose6& x, const Vector6& v, Vector6& x_dot, double min_cos_p
   x_dot(4) = pitch_dot;
   x_dot(5) = yaw_dot;
   return true;
+}
+
+Eigen::Vector3d rotation_difference(const Eigen::Quaterniond& q_a,
+                                    const Eigen::Quaterniond& q_b) noexcept {
+  Eigen::Quaterniond d = q_a * q_b.conjugate();
+  if (d.w() < 0.0) d.coeffs() = -d.coeffs();  // the short way round
+  const double s = d.vec().norm();
+  if (s < 1e-12) return 2.0 * d.vec();  // small angle: theta = 2 * vec, to rounding
+  return (2.0 * std::atan2(s, d.w()) / s) * d.vec();
+}
+
+Eigen::Quaterniond quat_exp(const Eigen::Vector3d& theta_rad) noexcept {
+  const double angle = theta_rad.norm();
+  if (angle < 1e-12) {  // first order: (1, theta/2), normalised
+    Eigen::Quaterniond q(1.0, 0.5 * theta_rad(0), 0.5 * theta_rad(1), 0.5 * theta_rad(2));
+    return q.normalized();
+  }
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, theta_rad / angle));
 }
 
 }  // namespace moth::control
