@@ -33,7 +33,7 @@ void predict(const PayloadModel& payload, PayloadState& state, const Wrench& wre
 
 void write_axes(const PayloadState& state, int first, int count, TableCommand& out) noexcept {
   const Pose6 x = pose6_of(state);
-  Vector6 x_dot;
+  PoseRate6 x_dot;
   if (!x_dot_of(x, twist6_of(state), x_dot)) {
     // Gimbal lock of the roll-pitch-yaw chart: the rates are undefined; the tables' own limits
     // (|pitch| far below pi/2) fault long before this.

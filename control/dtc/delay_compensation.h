@@ -28,8 +28,8 @@ struct DelayCompensationModel {
 void validate(const DelayCompensationModel& model);
 
 struct TableCommand {
-  Pose6 pose{Pose6::Zero()};          // [p_WB; roll pitch yaw] to command to the tables
-  Vector6 velocity{Vector6::Zero()};  // its time derivative ([v_W; rpy rates])
+  Pose6 pose{Pose6::Zero()};              // [p_WB; roll pitch yaw] to command to the tables
+  PoseRate6 velocity{PoseRate6::Zero()};  // its time derivative ([v_W; rpy rates])
 };
 
 // The pose (and velocity) to command to the tables, given the payload model, its current state

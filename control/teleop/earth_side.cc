@@ -20,7 +20,7 @@ void reset(EarthSideData& data, const Pose6& arm_pose) noexcept {
 }
 
 bool step_earth_side(const EarthSideModel& model, EarthSideData& data,
-                     const Vector6& master_force_N, double dt_s) noexcept {
+                     const Wrench6& master_force_N, double dt_s) noexcept {
   if (!step_virtual_arm(model.arm, model.contact, data.arm, master_force_N, data.payload, dt_s)) {
     return false;
   }

@@ -30,6 +30,6 @@ void reset(EarthSideData& data, const Pose6& arm_pose) noexcept;
 // One cycle. False (a gimbal lock of the arm or the payload) leaves the data partly stepped; the
 // caller treats it as a fault. RT-safe.
 [[nodiscard]] bool step_earth_side(const EarthSideModel& model, EarthSideData& data,
-                                   const Vector6& master_force_N, double dt_s) noexcept;
+                                   const Wrench6& master_force_N, double dt_s) noexcept;
 
 }  // namespace moth::control

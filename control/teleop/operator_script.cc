@@ -29,10 +29,10 @@ void validate(const OperatorScriptModel& model) {
   }
 }
 
-Vector6 master_force_at(const OperatorScriptModel& model, OperatorScriptData& data,
+Wrench6 master_force_at(const OperatorScriptModel& model, OperatorScriptData& data,
                         double time_s) noexcept {
   const std::size_t n = model.time_s.size();
-  if (n == 0) return Vector6::Zero();
+  if (n == 0) return Wrench6::Zero();
   if (data.segment >= n || model.time_s[data.segment] > time_s) data.segment = 0;
   // Advance to the last breakpoint with t_i <= t (a step's later breakpoint wins).
   while (data.segment + 1 < n && model.time_s[data.segment + 1] <= time_s) ++data.segment;

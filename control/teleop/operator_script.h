@@ -15,7 +15,7 @@ namespace moth::control {
 
 struct OperatorScriptModel {
   std::vector<double> time_s;           // t_i, non-decreasing
-  std::vector<Vector6> master_force_N;  // f_i = f_m(t_i)  [N; Nm]
+  std::vector<Wrench6> master_force_N;  // f_i = f_m(t_i)  [N; Nm]
 };
 
 // Throws std::invalid_argument on no breakpoints, different list lengths, a non-finite value, or
@@ -28,7 +28,7 @@ struct OperatorScriptData {
 
 // f_m(t). Times normally increase from call to call, so the cursor makes this O(1); a time in the
 // past restarts the search from the beginning. RT-safe: no allocation.
-[[nodiscard]] Vector6 master_force_at(const OperatorScriptModel& model, OperatorScriptData& data,
+[[nodiscard]] Wrench6 master_force_at(const OperatorScriptModel& model, OperatorScriptData& data,
                                       double time_s) noexcept;
 
 }  // namespace moth::control

@@ -23,8 +23,8 @@ namespace moth::control {
 // x_next = x + B(phi)^-1 * v * dt (thesis eq. 2.6 and 2.10): the explicit position update of the
 // virtual arm and the virtual payload. False (x untouched) at gimbal lock (pitch = +-pi/2), where
 // B is singular.
-[[nodiscard]] inline bool advance_pose(Pose6& x, const Vector6& v, double dt_s) noexcept {
-  Vector6 x_dot;
+[[nodiscard]] inline bool advance_pose(Pose6& x, const Twist6& v, double dt_s) noexcept {
+  PoseRate6 x_dot;
   if (!x_dot_of(x, v, x_dot)) return false;
   x += x_dot * dt_s;
   for (int i = 3; i < 6; ++i) x(i) = wrap_angle_rad(x(i));

@@ -31,34 +31,34 @@ struct SlaveArmLawModel {
 void validate(const SlaveArmLawModel& model);
 
 struct SlaveArmLawData {
-  Vector6 previous_velocity_mps[2]{Vector6::Zero(), Vector6::Zero()};  // v_s(t-dt), v_s(t-2dt)
+  Twist6 previous_velocity_W_mps[2]{Twist6::Zero(), Twist6::Zero()};  // v_s(t-dt), v_s(t-2dt)
 };
 
 struct SlaveArmLawIn {
-  Vector6 master_force_delayed_N{Vector6::Zero()};  // f_m(t - t_delay)          [N; Nm]
-  Pose6 virtual_pose_delayed{Pose6::Zero()};        // x_vir(t - t_delay)        [m; rad]
-  Pose6 slave_pose{Pose6::Zero()};                  // x_s(t)                    [m; rad]
-  Vector6 slave_velocity_mps{Vector6::Zero()};      // v_s(t), measured          [m/s; rad/s]
-  Vector6 measured_wrench_N{Vector6::Zero()};       // f_s(t), world frame       [N; Nm]
+  Wrench6 master_force_delayed_W_N{Wrench6::Zero()};  // f_m(t - t_delay)          [N; Nm]
+  Pose6 virtual_pose_delayed_W{Pose6::Zero()};        // x_vir(t - t_delay)        [m; rad]
+  Pose6 slave_pose_W{Pose6::Zero()};                  // x_s(t)                    [m; rad]
+  Twist6 slave_velocity_W_mps{Twist6::Zero()};        // v_s(t), measured          [m/s; rad/s]
+  Wrench6 measured_wrench_W_N{Wrench6::Zero()};       // f_s(t)                    [N; Nm]
 };
 
 // The command and its four terms (for the logs and Fig. 2.8).
 struct SlaveArmLawOut {
-  Vector6 velocity_command_mps{Vector6::Zero()};    // v_s,c(t)
-  Vector6 reference_velocity_mps{Vector6::Zero()};  // v_s,r(t - t_delay) = K_s G f_m(t - t_d)
-  Vector6 feedback_mps{Vector6::Zero()};            // -K_s f_s(t)  (zero without feedback)
-  Vector6 coupling_mps{Vector6::Zero()};            // K_c B (x_vir(t - t_d) - x_s(t))
-  Vector6 damping_mps{Vector6::Zero()};             // -D (v_s(t - dt) - v_s(t - 2dt))
+  Twist6 velocity_command_mps{Twist6::Zero()};    // v_s,c(t)
+  Twist6 reference_velocity_mps{Twist6::Zero()};  // v_s,r(t - t_delay) = K_s G f_m(t - t_d)
+  Twist6 feedback_mps{Twist6::Zero()};            // -K_s f_s(t)  (zero without feedback)
+  Twist6 coupling_mps{Twist6::Zero()};            // K_c B (x_vir(t - t_d) - x_s(t))
+  Twist6 damping_mps{Twist6::Zero()};             // -D (v_s(t - dt) - v_s(t - 2dt))
 };
 
 // Eq. 2.1: the reference velocity an operator force asks for. RT-safe.
-[[nodiscard]] Vector6 reference_velocity(const SlaveArmLawModel& model,
-                                         const Vector6& master_force_N) noexcept;
+[[nodiscard]] Twist6 reference_velocity(const SlaveArmLawModel& model,
+                                        const Wrench6& master_force_N) noexcept;
 
 // Both velocity samples set to `velocity` (the arm at rest: zero). RT-safe.
-void reset(SlaveArmLawData& data, const Vector6& velocity_mps = Vector6::Zero()) noexcept;
+void reset(SlaveArmLawData& data, const Twist6& velocity_mps = Twist6::Zero()) noexcept;
 
-// Eq. 2.3. Writes `out`, then shifts in.slave_velocity_mps into the history, so the next cycle's
+// Eq. 2.3. Writes `out`, then shifts in.slave_velocity_W_mps into the history, so the next cycle's
 // D term sees it as v_s(t - dt). RT-safe: no allocation.
 void slave_velocity_command(const SlaveArmLawModel& model, SlaveArmLawData& data,
                             const SlaveArmLawIn& in, SlaveArmLawOut& out) noexcept;

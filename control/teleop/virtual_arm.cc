@@ -20,17 +20,17 @@ void reset(VirtualArmData& data, const Pose6& pose) noexcept {
 }
 
 bool step_virtual_arm(const VirtualArmModel& model, const VirtualContactModel& contact,
-                      VirtualArmData& data, const Vector6& master_force_N,
+                      VirtualArmData& data, const Wrench6& master_force_N,
                       const VirtualPayloadState& payload, double dt_s) noexcept {
   // Eq. 2.4.
-  const Vector6 reference =
+  const Twist6 reference =
       model.force_feedback_gain.cwiseProduct(model.force_scale).cwiseProduct(master_force_N);
   // D (v_vir(t - dt) - v_vir(t - 2 dt)): data.velocity is still v_vir(t - dt) here.
   const Vector6 damping_term = model.damping.cwiseProduct(data.velocity - data.previous_velocity);
   // Spring of eq. 2.7 at t - dt.
-  const Vector6 spring = contact_spring_N(contact, data.pose, payload.pose);
+  const Wrench6 spring = contact_spring_N(contact, data.pose, payload.pose);
 
-  Vector6 velocity;
+  Twist6 velocity;
   if (model.force_feedback) {
     // Eq. 2.5 with f_vir = spring + D_t (v_vir(t) - v_t), solved for v_vir(t) (see the header).
     const Vector6 ks = model.force_feedback_gain;

@@ -36,11 +36,11 @@ struct VirtualArmModel {
 void validate(const VirtualArmModel& model);
 
 struct VirtualArmData {
-  Pose6 pose{Pose6::Zero()};                    // x_vir(t)   [m; rad]
-  Vector6 velocity{Vector6::Zero()};            // v_vir(t)   [m/s; rad/s]
-  Vector6 previous_velocity{Vector6::Zero()};   // v_vir(t - dt) (velocity is v_vir(t))
-  Vector6 reference_velocity{Vector6::Zero()};  // v_vir,r(t), eq. 2.4
-  Vector6 contact_force_N{Vector6::Zero()};     // f_vir(t), eq. 2.7 [N; Nm]
+  Pose6 pose{Pose6::Zero()};                  // x_vir(t)   [m; rad]
+  Twist6 velocity{Twist6::Zero()};            // v_vir(t)   [m/s; rad/s]
+  Twist6 previous_velocity{Twist6::Zero()};   // v_vir(t - dt) (velocity is v_vir(t))
+  Twist6 reference_velocity{Twist6::Zero()};  // v_vir,r(t), eq. 2.4
+  Wrench6 contact_force_N{Wrench6::Zero()};   // f_vir(t), eq. 2.7 [N; Nm]
 };
 
 // At rest at `pose`. RT-safe.
@@ -50,7 +50,7 @@ void reset(VirtualArmData& data, const Pose6& pose) noexcept;
 // data.contact_force_N). False (data untouched) at gimbal lock. RT-safe.
 [[nodiscard]] bool step_virtual_arm(const VirtualArmModel& model,
                                     const VirtualContactModel& contact, VirtualArmData& data,
-                                    const Vector6& master_force_N,
+                                    const Wrench6& master_force_N,
                                     const VirtualPayloadState& payload, double dt_s) noexcept;
 
 }  // namespace moth::control

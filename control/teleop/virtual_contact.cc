@@ -10,7 +10,7 @@ void validate(const VirtualContactModel& model) {
   detail::require_non_negative(model.damping, "contact damping (D_t)");
 }
 
-Vector6 contact_spring_N(const VirtualContactModel& model, const Pose6& arm_pose,
+Wrench6 contact_spring_N(const VirtualContactModel& model, const Pose6& arm_pose,
                          const Pose6& payload_pose) noexcept {
   const Vector6 dx = pose_difference(arm_pose, payload_pose);
   Vector6 b_dx;
@@ -19,9 +19,9 @@ Vector6 contact_spring_N(const VirtualContactModel& model, const Pose6& arm_pose
   return model.stiffness.cwiseProduct(b_dx);
 }
 
-Vector6 contact_force_N(const VirtualContactModel& model, const Pose6& arm_pose,
-                        const Vector6& arm_velocity, const Pose6& payload_pose,
-                        const Vector6& payload_velocity) noexcept {
+Wrench6 contact_force_N(const VirtualContactModel& model, const Pose6& arm_pose,
+                        const Twist6& arm_velocity, const Pose6& payload_pose,
+                        const Twist6& payload_velocity) noexcept {
   return contact_spring_N(model, arm_pose, payload_pose) +
          model.damping.cwiseProduct(arm_velocity - payload_velocity);
 }

@@ -27,12 +27,12 @@ struct VirtualContactModel {
 void validate(const VirtualContactModel& model);
 
 // The spring part, K_t B(phi_vir) (x_vir - x_t). RT-safe.
-[[nodiscard]] Vector6 contact_spring_N(const VirtualContactModel& model, const Pose6& arm_pose,
+[[nodiscard]] Wrench6 contact_spring_N(const VirtualContactModel& model, const Pose6& arm_pose,
                                        const Pose6& payload_pose) noexcept;
 
 // The whole of eq. 2.7 for the given poses and velocities. RT-safe.
-[[nodiscard]] Vector6 contact_force_N(const VirtualContactModel& model, const Pose6& arm_pose,
-                                      const Vector6& arm_velocity, const Pose6& payload_pose,
-                                      const Vector6& payload_velocity) noexcept;
+[[nodiscard]] Wrench6 contact_force_N(const VirtualContactModel& model, const Pose6& arm_pose,
+                                      const Twist6& arm_velocity, const Pose6& payload_pose,
+                                      const Twist6& payload_velocity) noexcept;
 
 }  // namespace moth::control

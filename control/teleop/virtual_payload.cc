@@ -18,8 +18,8 @@ VirtualPayloadModel make_virtual_payload_model(double mass_kg,
 }
 
 bool step_virtual_payload(const VirtualPayloadModel& model, VirtualPayloadState& state,
-                          const Vector6& force_N, double dt_s) noexcept {
-  Vector6 velocity = state.velocity;
+                          const Wrench6& force_N, double dt_s) noexcept {
+  Twist6 velocity = state.velocity;
   velocity.head<3>() += force_N.head<3>() * (dt_s / model.mass_kg);
   velocity.tail<3>().noalias() += model.inverse_inertia * force_N.tail<3>() * dt_s;
   Pose6 pose = state.pose;

@@ -27,13 +27,13 @@ struct VirtualPayloadModel {
                                                              const Eigen::Matrix3d& inertia_kgm2);
 
 struct VirtualPayloadState {
-  Pose6 pose{Pose6::Zero()};          // x_t: the grip point of the payload [m; rad]
-  Vector6 velocity{Vector6::Zero()};  // v_t = [r_dot; omega]             [m/s; rad/s]
+  Pose6 pose{Pose6::Zero()};        // x_t: the grip point of the payload [m; rad]
+  Twist6 velocity{Twist6::Zero()};  // v_t = [r_dot; omega]             [m/s; rad/s]
 };
 
 // One step of eq. 2.8-2.10. False (state untouched) at gimbal lock. RT-safe.
 [[nodiscard]] bool step_virtual_payload(const VirtualPayloadModel& model,
-                                        VirtualPayloadState& state, const Vector6& force_N,
+                                        VirtualPayloadState& state, const Wrench6& force_N,
                                         double dt_s) noexcept;
 
 }  // namespace moth::control

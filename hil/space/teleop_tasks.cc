@@ -108,15 +108,15 @@ void SlaveLawTask::configure(rt::TaskSetup& setup) {
 
 rt::Status SlaveLawTask::step(const rt::CycleTime&) noexcept {
   control::SlaveArmLawIn& in = channels_.law_in;
-  in.master_force_delayed_N = channels_.on_orbit.master_force_W_N;
-  in.virtual_pose_delayed = channels_.on_orbit.virtual_pose_W;
-  in.slave_pose = channels_.slave_pose_W;
-  in.slave_velocity_mps = channels_.slave_velocity_W_mps;
-  in.measured_wrench_N = channels_.measured_wrench_W_N;
+  in.master_force_delayed_W_N = channels_.on_orbit.master_force_W_N;
+  in.virtual_pose_delayed_W = channels_.on_orbit.virtual_pose_W;
+  in.slave_pose_W = channels_.slave_pose_W;
+  in.slave_velocity_W_mps = channels_.slave_velocity_W_mps;
+  in.measured_wrench_W_N = channels_.measured_wrench_W_N;
   control::slave_velocity_command(model_, data_, in, channels_.law);
   write3(v_r_, channels_.law.reference_velocity_mps);
   write3(v_c_, channels_.law.velocity_command_mps);
-  *x_vir_delayed_ = in.virtual_pose_delayed(0);
+  *x_vir_delayed_ = in.virtual_pose_delayed_W(0);
   *f_vir_delayed_ = channels_.on_orbit.virtual_force_W_N(0);
   return rt::Status::kOk;
 }
@@ -205,15 +205,15 @@ void TeleopMetricsTask::configure(rt::TaskSetup& setup) { dt_s_ = setup.period_s
 
 rt::Status TeleopMetricsTask::step(const rt::CycleTime& time) noexcept {
   const control::SlaveArmLawIn& in = channels_.law_in;
-  const double force_N = in.measured_wrench_N.head<3>().norm();
+  const double force_N = in.measured_wrench_W_N.head<3>().norm();
   max_force_N_ = std::max(max_force_N_, force_N);
   sum_force_sq_ += force_N * force_N;
   const double position_error_m =
-      (in.virtual_pose_delayed.head<3>() - in.slave_pose.head<3>()).norm();
+      (in.virtual_pose_delayed_W.head<3>() - in.slave_pose_W.head<3>()).norm();
   max_position_error_m_ = std::max(max_position_error_m_, position_error_m);
   sum_position_error_sq_ += position_error_m * position_error_m;
   const Eigen::Vector3d force_error =
-      in.measured_wrench_N.head<3>() - channels_.on_orbit.virtual_force_W_N.head<3>();
+      in.measured_wrench_W_N.head<3>() - channels_.on_orbit.virtual_force_W_N.head<3>();
   sum_force_error_N_ += force_error.norm();
   sum_force_bias_N_ += force_error(0);
   max_virtual_force_N_ =
@@ -230,11 +230,11 @@ rt::Status TeleopMetricsTask::step(const rt::CycleTime& time) noexcept {
         reference_before_mps_ = reference_previous_mps_;
         payload_momentum_start_Ns_ = payload_momentum_previous_Ns_;  // before this cycle's step
       }
-      impulse_Ns_ += in.measured_wrench_N(0) * dt_s_;
+      impulse_Ns_ += in.measured_wrench_W_N(0) * dt_s_;
       reference_end_mps_ = v_r;
       payload_momentum_end_Ns_ = mass_kg_ * payload_channel_.state.v_WB_W_mps(0);
       const double band = config_.settle_band * std::abs(v_r - reference_before_mps_);
-      if (std::abs(in.slave_velocity_mps(0) - v_r) > band) {
+      if (std::abs(in.slave_velocity_W_mps(0) - v_r) > band) {
         last_outside_s_ = t;
         impulse_at_settle_Ns_ = impulse_Ns_;
       }

@@ -29,8 +29,8 @@ void BM_SlaveArmLaw(benchmark::State& state) {
   model.damping = xyz(0.3);
   control::SlaveArmLawData data;
   control::SlaveArmLawIn in;
-  in.master_force_delayed_N = xyz(1.4);
-  in.measured_wrench_N = xyz(7.0);
+  in.master_force_delayed_W_N = xyz(1.4);
+  in.measured_wrench_W_N = xyz(7.0);
   control::SlaveArmLawOut out;
   for (auto _ : state) {
     control::slave_velocity_command(model, data, in, out);

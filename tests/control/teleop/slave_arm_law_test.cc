@@ -33,14 +33,14 @@ TEST(SlaveArmLaw, CommandIsTheSumOfTheFourTermsOfEq2_3) {
   const SlaveArmLawModel model = table_2_2_slave_law();
   SlaveArmLawData data;
   reset(data);
-  data.previous_velocity_mps[0] = xyz(0.004);  // v_s(t - dt)
-  data.previous_velocity_mps[1] = xyz(0.003);  // v_s(t - 2dt)
+  data.previous_velocity_W_mps[0] = xyz(0.004);  // v_s(t - dt)
+  data.previous_velocity_W_mps[1] = xyz(0.003);  // v_s(t - 2dt)
   SlaveArmLawIn in;
-  in.master_force_delayed_N = xyz(1.4);
-  in.virtual_pose_delayed = xyz(0.105);
-  in.slave_pose = xyz(0.100);
-  in.slave_velocity_mps = xyz(0.005);
-  in.measured_wrench_N = xyz(7.0);
+  in.master_force_delayed_W_N = xyz(1.4);
+  in.virtual_pose_delayed_W = xyz(0.105);
+  in.slave_pose_W = xyz(0.100);
+  in.slave_velocity_W_mps = xyz(0.005);
+  in.measured_wrench_W_N = xyz(7.0);
   SlaveArmLawOut out;
   slave_velocity_command(model, data, in, out);
   // 0.01 - 7/1400 + 0.08 * 0.005 - 0.3 * 0.001 = 0.01 - 0.005 + 0.0004 - 0.0003
@@ -52,8 +52,8 @@ TEST(SlaveArmLaw, CommandIsTheSumOfTheFourTermsOfEq2_3) {
   EXPECT_NEAR(out.velocity_command_mps(2), 0.0051, kTight);
   EXPECT_EQ(out.velocity_command_mps.tail<3>(), Eigen::Vector3d::Zero());
   // The measured velocity moved into the history: next cycle's v_s(t - dt).
-  EXPECT_EQ(data.previous_velocity_mps[0](0), 0.005);
-  EXPECT_EQ(data.previous_velocity_mps[1](0), 0.004);
+  EXPECT_EQ(data.previous_velocity_W_mps[0](0), 0.005);
+  EXPECT_EQ(data.previous_velocity_W_mps[1](0), 0.004);
 }
 
 TEST(SlaveArmLaw, WithoutForceFeedbackOnlyTheKsFsTermIsDropped) {
@@ -62,8 +62,8 @@ TEST(SlaveArmLaw, WithoutForceFeedbackOnlyTheKsFsTermIsDropped) {
   SlaveArmLawData data;
   reset(data);
   SlaveArmLawIn in;
-  in.master_force_delayed_N = xyz(1.4);
-  in.measured_wrench_N = xyz(20.0);
+  in.master_force_delayed_W_N = xyz(1.4);
+  in.measured_wrench_W_N = xyz(20.0);
   SlaveArmLawOut out;
   slave_velocity_command(model, data, in, out);
   EXPECT_EQ(out.feedback_mps, Vector6::Zero());
@@ -77,8 +77,8 @@ TEST(SlaveArmLaw, CouplingMapsTheOrientationErrorThroughBAndWrapsAngles) {
   reset(data);
   SlaveArmLawIn in;
   // Yaw of the slave 3.1 rad, of the virtual arm -3.1 rad: 0.083 rad apart the short way.
-  in.slave_pose << 0, 0, 0, 0.0, 0.4, 3.1;
-  in.virtual_pose_delayed << 0, 0, 0, 0.0, 0.4, -3.1;
+  in.slave_pose_W << 0, 0, 0, 0.0, 0.4, 3.1;
+  in.virtual_pose_delayed_W << 0, 0, 0, 0.0, 0.4, -3.1;
   SlaveArmLawOut out;
   slave_velocity_command(model, data, in, out);
   const double dyaw = 2.0 * std::numbers::pi - 6.2;
@@ -86,7 +86,7 @@ TEST(SlaveArmLaw, CouplingMapsTheOrientationErrorThroughBAndWrapsAngles) {
   EXPECT_NEAR(out.coupling_mps(5), 2.0 * dyaw, 1e-12);
   EXPECT_NEAR(out.coupling_mps(3), 0.0, 1e-12);
   // A roll error goes through T's first column: (cy cp, sy cp, -sp).
-  in.virtual_pose_delayed << 0, 0, 0, 0.01, 0.4, 3.1;
+  in.virtual_pose_delayed_W << 0, 0, 0, 0.01, 0.4, 3.1;
   slave_velocity_command(model, data, in, out);
   EXPECT_NEAR(out.coupling_mps(3), 2.0 * 0.01 * std::cos(3.1) * std::cos(0.4), 1e-12);
   EXPECT_NEAR(out.coupling_mps(5), -2.0 * 0.01 * std::sin(0.4), 1e-12);
@@ -109,10 +109,10 @@ TEST(SlaveArmLaw, StepDoesNotAllocate) {
   SlaveArmLawData data;
   SlaveArmLawIn in;
   SlaveArmLawOut out;
-  in.slave_pose << 0, 0, 0, 0.1, 0.2, 0.3;
+  in.slave_pose_W << 0, 0, 0, 0.1, 0.2, 0.3;
   rt::AllocationCounter counter;
   for (int k = 0; k < 1000; ++k) {
-    in.measured_wrench_N(0) = 0.01 * k;
+    in.measured_wrench_W_N(0) = 0.01 * k;
     slave_velocity_command(model, data, in, out);
   }
   EXPECT_EQ(counter.count(), 0u);
