@@ -1,4 +1,6 @@
-# control: teleoperation laws, delay line, delay-time compensation, rbd, qp, humanoid QP.
+# control: 6-vector and pose math, payload model, teleoperation laws, delay line, delay-time
+# compensation, rbd, qp, humanoid QP. plant may link control/math and control/rbd only (the layer
+# rules: tests/layering/layer_rules.h).
 # Subsystems: moth_subsystem(control <sub> DEPS ...), one line each.
 moth_subsystem(control math DEPS Eigen3::Eigen)
 moth_subsystem(control qp DEPS moth_rt_core Eigen3::Eigen)
