@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(moth VERSION 0.1.0 LANGUAGES C CXX)
 
 # moth: hardware-in-the-loop real-time executive. Layers (dependencies point down only):
-#   rt <- drivers <- (control, plant) <- hil <- tools
+#   rt <- drivers <- control <- plant <- hil <- tools   (plant uses control/math and control/rbd only;
+#   tests/layering checks it)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

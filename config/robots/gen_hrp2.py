@@ -18,7 +18,7 @@ SOURCES = """
         cantilevered crotch (hip yaw axes offset from the leg line).            (P)
   [K02] K. Kaneko et al., "Design of advanced leg module for humanoid robotics project of
         METI", Proc. IEEE ICRA 2002: HRP-2 leg module; thigh and shank of 0.30 m. (P)
-  [T]   The thesis (shared/seed/000_*.txt) ch. 3-5: HRP-2 30 DOF, HRP-2A 32 DOF, both
+  [T]   The thesis "Massive Object Transportation by Robots" (J. Yang), ch. 3-5: HRP-2 30 DOF, HRP-2A 32 DOF, both
         simulated in OpenHRP; Jacobians "waist to foot" and "chest to hand" (so the root
         link is the waist and the arms hang from the chest); wrist force sensors; robot
         mass about a third of 200 kg; friction 0.8 static / 0.6 kinetic.    (T)
