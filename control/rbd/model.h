@@ -54,6 +54,23 @@ struct VirtualMass {
   Matrix3 rotational_inertia{Matrix3::Zero()};  // about the frame origin, frame axes [kg m^2]
 };
 
+// A movable URDF joint that the loader made rigid (urdf_loader.h, UrdfOptions): the model has
+// no coordinate for it, its child link is a frame on the parent body, held at `position`.
+enum class LockReason : std::uint8_t {
+  kMimic,     // <mimic>: held at offset + multiplier x the master's reference position 0
+  kMassless,  // a massless leaf chain (nothing with mass moves with the joint): held at 0
+};
+
+struct LockedJoint {
+  std::string name;
+  JointType type{JointType::kRevolute};  // as declared in the URDF
+  double position{0.0};                  // rad or m, where it is held
+  LockReason reason{LockReason::kMimic};
+  std::string master;      // kMimic: the joint it mimics
+  double multiplier{1.0};  // kMimic: q = multiplier q_master + offset
+  double offset{0.0};      // kMimic, rad or m
+};
+
 struct Model {
   std::string name;    // URDF robot name
   std::string source;  // where it was loaded from, for messages
@@ -81,8 +98,15 @@ struct Model {
   std::vector<Frame> frames;  // one per URDF link, in the same depth-first order (0 = root)
   std::vector<VirtualMass> virtual_masses;
 
+  // What the loader changed from the URDF: joints it locked, bodies it gave a regularising
+  // inertia (massless_joints: regularize; their mass is in mass_kg), and its warnings.
+  std::vector<LockedJoint> locked_joints;
+  std::vector<int> regularized_bodies;
+  double regularization_mass_kg{0.0};  // total mass added by the regularisation
+  std::vector<std::string> warnings;
+
   Vector3 gravity_W{0.0, 0.0, -9.81};  // [m/s^2]
-  double mass_kg{0.0};                 // real links only
+  double mass_kg{0.0};                 // real links only (regularisation included)
 
   [[nodiscard]] int idx_q(int body) const { return 6 + body; }  // body >= 1
   [[nodiscard]] int idx_v(int body) const { return 5 + body; }  // body >= 1

@@ -1,7 +1,5 @@
 #include "control/rbd/urdf_loader.h"
 
-#include <console_bridge/console.h>
-#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -9,109 +7,18 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+
+#include "control/rbd/urdf_checks.h"
+#include "control/rbd/urdf_xml.h"
 
 namespace moth::control::rbd {
 namespace {
 
-// Collects urdfdom's console_bridge messages while it parses, so that they end up in our
-// exception instead of on stderr.
-class CapturedLog : public console_bridge::OutputHandler {
- public:
-  CapturedLog() { console_bridge::useOutputHandler(this); }
-  ~CapturedLog() override { console_bridge::restorePreviousOutputHandler(); }
-  CapturedLog(const CapturedLog&) = delete;
-  CapturedLog& operator=(const CapturedLog&) = delete;
-
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
-      if (!text_.empty()) text_ += "; ";
-      text_ += text;
-    }
-  }
-  [[nodiscard]] const std::string& text() const { return text_; }
-
- private:
-  std::string text_;
-};
-
-// Line numbers of the <link> and <joint> elements, for messages (urdfdom does not keep them).
-struct XmlIndex {
-  std::string source;
-  std::map<std::string, int> link_line;
-  std::map<std::string, int> joint_line;
-
-  [[nodiscard]] std::string at_link(const std::string& name) const {
-    return at(link_line, name) + "link '" + name + "'";
-  }
-  [[nodiscard]] std::string at_joint(const std::string& name) const {
-    return at(joint_line, name) + "joint '" + name + "'";
-  }
-
- private:
-  [[nodiscard]] std::string at(const std::map<std::string, int>& lines,
-                               const std::string& name) const {
-    const auto it = lines.find(name);
-    if (it == lines.end()) return source + ": ";
-    return source + ":" + std::to_string(it->second) + ": ";
-  }
-};
-
-const char* attribute(const TiXmlElement* e, const char* name) {
-  const char* value = e->Attribute(name);
-  return value != nullptr ? value : "";
-}
-
-const char* child_attribute(const TiXmlElement* e, const char* child, const char* name) {
-  const TiXmlElement* c = e->FirstChildElement(child);
-  return c != nullptr ? attribute(c, name) : "";
-}
-
-// First pass over the XML: line numbers, and the errors we can name more precisely than
-// urdfdom (joint types; a link that is the child of two joints, which urdfdom silently accepts).
-XmlIndex index_xml(const std::string& xml, const std::string& source) {
-  XmlIndex index;
-  index.source = source;
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  if (doc.Error()) {
-    throw UrdfError(source + ":" + std::to_string(doc.ErrorRow()) + ":" +
-                    std::to_string(doc.ErrorCol()) + ": malformed XML: " + doc.ErrorDesc());
-  }
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (robot == nullptr) throw UrdfError(source + ": no <robot> element");
-
-  std::map<std::string, std::string> parent_joint_of;  // child link -> joint
-  for (const TiXmlElement* e = robot->FirstChildElement(); e != nullptr;
-       e = e->NextSiblingElement()) {
-    const std::string tag = e->ValueStr();
-    const std::string name = attribute(e, "name");
-    if (tag == "link") {
-      index.link_line.emplace(name, e->Row());
-    } else if (tag == "joint") {
-      index.joint_line.emplace(name, e->Row());
-      const std::string type = attribute(e, "type");
-      if (type == "floating" || type == "planar") {
-        throw UrdfError(index.at_joint(name) + ": joint type '" + type +
-                        "' is not supported (expected revolute, continuous, prismatic or fixed)");
-      }
-      if (type != "revolute" && type != "continuous" && type != "prismatic" && type != "fixed") {
-        throw UrdfError(index.at_joint(name) + ": unknown joint type '" + type +
-                        "' (expected revolute, continuous, prismatic or fixed)");
-      }
-      const std::string child = child_attribute(e, "child", "link");
-      const auto [it, inserted] = parent_joint_of.emplace(child, name);
-      if (!inserted && !child.empty()) {
-        throw UrdfError(index.at_joint(name) + ": its child link '" + child +
-                        "' is already the child of joint '" + it->second + "' (line " +
-                        std::to_string(index.joint_line[it->second]) +
-                        "): the joints close a loop, and a URDF must describe a tree");
-      }
-    }
-  }
-  return index;
-}
+using urdf_detail::CapturedLog;
+using urdf_detail::XmlIndex;
 
 Transform to_transform(const urdf::Pose& pose) {
   Transform X;
@@ -122,46 +29,80 @@ Transform to_transform(const urdf::Pose& pose) {
   return X;
 }
 
-// The link's <inertial> in its own frame, validated; mass 0 when it has none (or a declared
-// zero mass and zero tensor, which frame-only links sometimes carry).
-Inertia link_inertia(const urdf::Link& link, const XmlIndex& index) {
-  if (!link.inertial) return Inertia{};
+Transform joint_motion(JointType type, const Vector3& axis, double position) {
+  Transform X;
+  if (type == JointType::kPrismatic) {
+    X.p = axis * position;
+  } else {
+    X.R = axis_rotation(axis, position);
+  }
+  return X;
+}
+
+// The link's <inertial>, validated per link (finite, mass >= 0), in its own frame; nullopt
+// when it has none or it is all zeros (frame-only links often carry one). Whether the inertia
+// is physical is checked on the merged body (urdf_checks.h): a point mass is allowed.
+std::optional<urdf_detail::LinkMass> link_mass(const urdf::Link& link, const XmlIndex& index) {
+  if (!link.inertial) return std::nullopt;
   const urdf::Inertial& in = *link.inertial;
   Matrix3 I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   if (!std::isfinite(in.mass) || !I.allFinite()) {
-    throw UrdfError(index.at_link(link.name) + ": <inertial> has a value that is not finite");
+    throw UrdfError(index.at_link(link.name) + " <inertial>: a value is not finite");
   }
-  if (in.mass == 0.0 && I.isZero(0.0)) return Inertia{};
-  if (!(in.mass > 0.0)) {
+  if (in.mass < 0.0) {
     std::ostringstream os;
-    os << index.at_link(link.name) << ": <inertial> mass must be positive, got " << in.mass;
+    os << index.at_link(link.name) << " <inertial> <mass>: expected a value >= 0, got " << in.mass;
     throw UrdfError(os.str());
   }
-  const Vector3 eig =
-      Eigen::SelfAdjointEigenSolver<Matrix3>(I, Eigen::EigenvaluesOnly).eigenvalues();
-  if (!(eig.minCoeff() > 0.0)) {
-    std::ostringstream os;
-    os << index.at_link(link.name) << ": <inertial> inertia is not positive definite (eigenvalues "
-       << eig(0) << ", " << eig(1) << ", " << eig(2) << " kg m^2; ixx=" << in.ixx
-       << " ixy=" << in.ixy << " ixz=" << in.ixz << " iyy=" << in.iyy << " iyz=" << in.iyz
-       << " izz=" << in.izz << ")";
-    throw UrdfError(os.str());
-  }
+  if (in.mass == 0.0 && I.isZero(0.0)) return std::nullopt;
   const Transform X_LC = to_transform(in.origin);  // inertial frame in the link frame
-  return Inertia::from_com(in.mass, X_LC.p, X_LC.R * I * X_LC.R.transpose());
+  urdf_detail::LinkMass m;
+  m.mass_kg = in.mass;
+  m.com_B = X_LC.p;
+  m.I_C_B = X_LC.R * I * X_LC.R.transpose();
+  return m;
+}
+
+// How a link's own mass reads in messages.
+std::string mass_description(const urdf::Link& link) {
+  if (!link.inertial) return "it has no <inertial>";
+  if (link.inertial->mass == 0.0) return "its <inertial> has mass 0";
+  return "it has mass";
 }
 
 class TreeBuilder {
  public:
-  TreeBuilder(Model& model, const XmlIndex& index) : model_(model), index_(index) {}
+  TreeBuilder(Model& model, const urdf::ModelInterface& urdf, const XmlIndex& index,
+              const UrdfOptions& options)
+      : model_(model), urdf_(urdf), index_(index), options_(options) {}
 
   void add_root(const urdf::Link& root) {
+    if (massless_subtree(root)) {
+      throw UrdfError(index_.at_link(root.name) +
+                      " (the root): no link of the robot has an <inertial> with mass");
+    }
     add_body(-1, JointType::kFreeFlyer, Transform{}, Vector3::Zero());
     visit(root, 0, Transform{});
   }
 
+  [[nodiscard]] const std::vector<urdf_detail::LinkMass>& link_masses() const {
+    return link_masses_;
+  }
+
  private:
+  // No mass anywhere in the link and below it (through every joint).
+  bool massless_subtree(const urdf::Link& link) {
+    const auto it = massless_.find(&link);
+    if (it != massless_.end()) return it->second;
+    bool massless = !link_mass(link, index_).has_value();
+    for (const urdf::LinkSharedPtr& child : link.child_links) {
+      massless = massless_subtree(*child) && massless;
+    }
+    massless_.emplace(&link, massless);
+    return massless;
+  }
+
   int add_body(int parent, JointType type, const Transform& placement, const Vector3& axis) {
     model_.parent.push_back(parent);
     model_.joint_type.push_back(type);
@@ -182,10 +123,15 @@ class TreeBuilder {
                       ": reached twice from the root: the joints close a loop");
     }
     const bool at_origin = X_body_link.R == Matrix3::Identity() && X_body_link.p.isZero(0.0);
+    const int frame = static_cast<int>(model_.frames.size());
     model_.frames.push_back(Frame{link.name, body, X_body_link, at_origin});
-    const Inertia I_L = link_inertia(link, index_);
-    if (I_L.mass > 0.0) {
-      model_.inertia[static_cast<std::size_t>(body)] += inertia_to_parent(X_body_link, I_L);
+    if (std::optional<urdf_detail::LinkMass> m = link_mass(link, index_)) {
+      m->frame = frame;
+      m->com_B = X_body_link.R * m->com_B + X_body_link.p;
+      m->I_C_B = X_body_link.R * m->I_C_B * X_body_link.R.transpose();
+      model_.inertia[static_cast<std::size_t>(body)] +=
+          Inertia::from_com(m->mass_kg, m->com_B, m->I_C_B);
+      link_masses_.push_back(*m);
     }
     for (std::size_t k = 0; k < link.child_joints.size(); ++k) {
       const urdf::JointSharedPtr& joint = link.child_joints[k];
@@ -200,72 +146,164 @@ class TreeBuilder {
         visit(*child, body, X_body_joint);
         continue;
       }
-      JointType type = JointType::kRevolute;
-      if (joint->type == urdf::Joint::CONTINUOUS) type = JointType::kContinuous;
-      if (joint->type == urdf::Joint::PRISMATIC) type = JointType::kPrismatic;
-      if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS &&
-          joint->type != urdf::Joint::PRISMATIC) {
-        throw UrdfError(index_.at_joint(joint->name) + ": unsupported joint type");
-      }
-      Vector3 axis(joint->axis.x, joint->axis.y, joint->axis.z);
-      if (!axis.allFinite() || !(axis.norm() > 1e-12)) {
-        throw UrdfError(index_.at_joint(joint->name) + ": <axis> must be a non-zero vector");
-      }
-      axis.normalize();
-      JointLimits limits;
-      if (joint->limits) {
-        if (type != JointType::kContinuous) {
-          limits.lower = joint->limits->lower;
-          limits.upper = joint->limits->upper;
-          if (!(limits.lower <= limits.upper)) {
-            std::ostringstream os;
-            os << index_.at_joint(joint->name) << ": <limit> lower " << limits.lower
-               << " is above upper " << limits.upper;
-            throw UrdfError(os.str());
-          }
+      add_movable(*joint, *child, body, X_body_joint);
+    }
+  }
+
+  void add_movable(const urdf::Joint& joint, const urdf::Link& child, int body,
+                   const Transform& X_body_joint) {
+    JointType type = JointType::kRevolute;
+    if (joint.type == urdf::Joint::CONTINUOUS) type = JointType::kContinuous;
+    if (joint.type == urdf::Joint::PRISMATIC) type = JointType::kPrismatic;
+    if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS &&
+        joint.type != urdf::Joint::PRISMATIC) {
+      throw UrdfError(index_.at_joint(joint.name) + ": unsupported joint type");
+    }
+    Vector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!axis.allFinite() || !(axis.norm() > 1e-12)) {
+      throw UrdfError(index_.at_joint(joint.name) + ": <axis> must be a non-zero vector");
+    }
+    axis.normalize();
+    JointLimits limits;
+    if (joint.limits) {
+      if (type != JointType::kContinuous) {
+        limits.lower = joint.limits->lower;
+        limits.upper = joint.limits->upper;
+        if (!(limits.lower <= limits.upper)) {
+          std::ostringstream os;
+          os << index_.at_joint(joint.name) << ": <limit> lower " << limits.lower
+             << " is above upper " << limits.upper;
+          throw UrdfError(os.str());
         }
-        limits.velocity = joint->limits->velocity;
-        limits.effort = joint->limits->effort;
       }
-      const int child_body = add_body(body, type, X_body_joint, axis);
-      model_.joint_name.push_back(joint->name);
-      model_.limits.push_back(limits);
-      joint_of_body_.resize(static_cast<std::size_t>(child_body) + 1);
-      joint_of_body_[static_cast<std::size_t>(child_body)] = joint->name;
-      visit(*child, child_body, Transform{});
+      limits.velocity = joint.limits->velocity;
+      limits.effort = joint.limits->effort;
     }
+
+    std::optional<LockedJoint> lock = lock_for(joint, child, type);
+    if (lock) {
+      const double position = lock->position;
+      model_.locked_joints.push_back(std::move(*lock));  // in tree order, parents first
+      visit(child, body, compose(X_body_joint, joint_motion(type, axis, position)));
+      return;
+    }
+    const int child_body = add_body(body, type, X_body_joint, axis);
+    model_.joint_name.push_back(joint.name);
+    model_.limits.push_back(limits);
+    if (massless_subtree(child)) model_.regularized_bodies.push_back(child_body);
+    visit(child, child_body, Transform{});
   }
 
- public:
-  // Every body must carry mass, or its joint acceleration is undetermined (M singular).
-  void check_masses() const {
-    for (int b = 0; b < static_cast<int>(model_.parent.size()); ++b) {
-      if (model_.inertia[static_cast<std::size_t>(b)].mass > 0.0) continue;
-      const Frame& link = model_.frames[static_cast<std::size_t>(
-          model_.body_link_frame[static_cast<std::size_t>(b)])];
-      if (b == 0) {
-        throw UrdfError(index_.at_link(link.name) +
-                        ": the root link (the floating base) has no <inertial>, nor has any "
-                        "link fixed to it: every moving link needs a mass");
+  // Whether the joint is held rigid, and where (UrdfOptions).
+  std::optional<LockedJoint> lock_for(const urdf::Joint& joint, const urdf::Link& child,
+                                      JointType type) {
+    LockedJoint lock;
+    lock.name = joint.name;
+    lock.type = type;
+    if (joint.mimic) {
+      const urdf::JointMimic& mimic = *joint.mimic;
+      if (!urdf_.getJoint(mimic.joint_name)) {
+        throw UrdfError(index_.at_joint(joint.name) + " <mimic>: no joint named '" +
+                        mimic.joint_name + "' to mimic");
       }
-      throw UrdfError(index_.at_link(link.name) + ": moved by joint '" +
-                      joint_of_body_[static_cast<std::size_t>(b)] +
-                      "' but has no <inertial>, nor has any link fixed to it: every moving "
-                      "link needs a mass");
+      if (!std::isfinite(mimic.multiplier) || !std::isfinite(mimic.offset)) {
+        throw UrdfError(index_.at_joint(joint.name) +
+                        " <mimic>: multiplier and offset must be "
+                        "finite");
+      }
+      if (options_.mimic_joints == MimicJoints::kLock) {
+        lock.reason = LockReason::kMimic;
+        lock.master = mimic.joint_name;
+        lock.multiplier = mimic.multiplier;
+        lock.offset = mimic.offset;
+        lock.position = mimic.offset + mimic.multiplier * 0.0;  // the master at its reference 0
+        return lock;
+      }
+      model_.warnings.push_back("joint '" + joint.name + "' mimics '" + mimic.joint_name +
+                                "' in the URDF but is an independent DOF here (mimic_joints: "
+                                "independent)");
     }
+    if (!massless_subtree(child)) return std::nullopt;
+    switch (options_.massless_joints) {
+      case MasslessJoints::kLock:
+        lock.reason = LockReason::kMassless;
+        lock.position = 0.0;
+        return lock;
+      case MasslessJoints::kRegularize:
+        model_.warnings.push_back(
+            "joint '" + joint.name + "' moves only massless links (from '" + child.name +
+            "'): each massless body gets a regularising inertia (massless_joints: regularize)");
+        return std::nullopt;
+      case MasslessJoints::kError:
+        break;
+    }
+    throw UrdfError(index_.at_link(child.name) + ": moved by joint '" + joint.name +
+                    "' but nothing it moves has mass: " + mass_description(child) +
+                    ", and no link fixed to it or below it has mass, so its acceleration is "
+                    "undetermined (massless_joints: lock holds such a chain at q = 0, "
+                    "regularize gives it a small inertia)");
   }
 
- private:
   Model& model_;
+  const urdf::ModelInterface& urdf_;
   const XmlIndex& index_;
+  const UrdfOptions& options_;
   std::set<std::string> visited_;
-  std::vector<std::string> joint_of_body_;
+  std::map<const urdf::Link*, bool> massless_;
+  std::vector<urdf_detail::LinkMass> link_masses_;
 };
+
+void regularize(Model& model, const UrdfOptions& options) {
+  const double m = options.regularization_mass_kg;
+  const double r = options.regularization_radius_m;
+  if (model.regularized_bodies.empty()) return;
+  if (!(m > 0.0) || !std::isfinite(m) || !(r > 0.0) || !std::isfinite(r)) {
+    throw std::invalid_argument(model.source +
+                                ": regularization mass and radius must be positive and finite");
+  }
+  for (const int b : model.regularized_bodies) {
+    model.inertia[static_cast<std::size_t>(b)] +=
+        Inertia::from_com(m, Vector3::Zero(), m * r * r * Matrix3::Identity());
+    model.regularization_mass_kg += m;
+  }
+}
 
 }  // namespace
 
-Model load_urdf_string(const std::string& xml, const std::string& source) {
-  const XmlIndex index = index_xml(xml, source);
+MasslessJoints parse_massless_joints(std::string_view text) {
+  if (text == "lock") return MasslessJoints::kLock;
+  if (text == "regularize") return MasslessJoints::kRegularize;
+  if (text == "error") return MasslessJoints::kError;
+  throw std::invalid_argument("massless_joints: expected lock, regularize or error, got '" +
+                              std::string(text) + "'");
+}
+
+MimicJoints parse_mimic_joints(std::string_view text) {
+  if (text == "lock") return MimicJoints::kLock;
+  if (text == "independent") return MimicJoints::kIndependent;
+  throw std::invalid_argument("mimic_joints: expected lock or independent, got '" +
+                              std::string(text) + "'");
+}
+
+const char* massless_joints_name(MasslessJoints value) {
+  switch (value) {
+    case MasslessJoints::kLock:
+      return "lock";
+    case MasslessJoints::kRegularize:
+      return "regularize";
+    case MasslessJoints::kError:
+      return "error";
+  }
+  return "?";
+}
+
+const char* mimic_joints_name(MimicJoints value) {
+  return value == MimicJoints::kLock ? "lock" : "independent";
+}
+
+Model load_urdf_string(const std::string& xml, const std::string& source,
+                       const UrdfOptions& options) {
+  const XmlIndex index = urdf_detail::index_xml(xml, source);
 
   urdf::ModelInterfaceSharedPtr urdf;
   std::string urdfdom_messages;
@@ -287,13 +325,12 @@ Model load_urdf_string(const std::string& xml, const std::string& source) {
   Model model;
   model.name = urdf->getName();
   model.source = source;
-  TreeBuilder builder(model, index);
+  TreeBuilder builder(model, *urdf, index, options);
   builder.add_root(*urdf->getRoot());
   if (model.frames.size() != urdf->links_.size()) {
     throw UrdfError(source + ": " + std::to_string(urdf->links_.size() - model.frames.size()) +
                     " link(s) are not connected to the root link '" + urdf->getRoot()->name + "'");
   }
-  builder.check_masses();
 
   model.nbodies = static_cast<int>(model.parent.size());
   model.njoints = model.nbodies - 1;
@@ -306,18 +343,23 @@ Model load_urdf_string(const std::string& xml, const std::string& source) {
         model.subtree_end[static_cast<std::size_t>(model.parent[static_cast<std::size_t>(b)])];
     end = std::max(end, model.subtree_end[static_cast<std::size_t>(b)]);
   }
+  const urdf_detail::Locator at_link = [&](const std::string& n) { return index.at_link(n); };
+  const urdf_detail::Locator at_joint = [&](const std::string& n) { return index.at_joint(n); };
+  urdf_detail::check_body_inertias(model, builder.link_masses(), at_link);
+  regularize(model, options);
   model.mass_kg = 0.0;
   for (const Inertia& I : model.inertia) model.mass_kg += I.mass;
   model.inertia_with_virtual = model.inertia;
+  urdf_detail::check_mass_matrix(model, at_link, at_joint);
   return model;
 }
 
-Model load_urdf_file(const std::string& path) {
+Model load_urdf_file(const std::string& path, const UrdfOptions& options) {
   std::ifstream in(path);
   if (!in) throw UrdfError(path + ": cannot open the file");
   std::stringstream text;
   text << in.rdbuf();
-  return load_urdf_string(text.str(), path);
+  return load_urdf_string(text.str(), path, options);
 }
 
 }  // namespace moth::control::rbd

@@ -1,10 +1,12 @@
 #include "plant/ode/urdf_world.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <mutex>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 namespace moth::plant::ode {
@@ -25,11 +27,11 @@ Eigen::Quaterniond body_quaternion(dBodyID body) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
 }
 
-bool is_group_start(const UrdfLink& link) { return link.joint_type != UrdfJointType::kFixed; }
-
-std::string group_description(const UrdfLink& link) {
-  if (link.parent < 0) return "link '" + link.name + "' (the root)";
-  return "link '" + link.name + "' (moved by joint '" + link.joint_name + "')";
+Eigen::Isometry3d to_isometry(const control::rbd::Transform& X) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = X.R;
+  T.translation() = X.p;
+  return T;
 }
 
 void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 out) {
@@ -42,20 +44,28 @@ void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 out) {
 }  // namespace
 
 UrdfWorld::UrdfWorld(const std::string& urdf_path, const UrdfWorldOptions& options)
-    : tree_(load_urdf_tree(urdf_path)), options_(options) {
-  build_bodies();  // validates before any ODE object exists
-  const std::size_t n_links = tree_.links.size();
-  T_WL_.assign(n_links, Eigen::Isometry3d::Identity());
-  v_WL_W_.assign(n_links, Eigen::Vector3d::Zero());
-  w_WL_W_.assign(n_links, Eigen::Vector3d::Zero());
-  tau_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree_.joint_links.size()));
+    : model_(control::rbd::load_urdf_file(urdf_path, options.urdf)), options_(options) {
+  const std::vector<UrdfCollision> collisions = load_urdf_collisions(urdf_path);
+  bodies_.resize(static_cast<std::size_t>(model_.nbodies));
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const control::rbd::Inertia& I = model_.inertia[b];
+    bodies_[b].mass_kg = I.mass;
+    if (I.mass > 0.0) bodies_[b].com_G = I.com();
+    total_mass_kg_ += I.mass;
+  }
+  check_bodies();  // before any ODE object exists
+  const std::size_t n_bodies = bodies_.size();
+  T_WB_.assign(n_bodies, Eigen::Isometry3d::Identity());
+  v_WB_W_.assign(n_bodies, Eigen::Vector3d::Zero());
+  w_WB_W_.assign(n_bodies, Eigen::Vector3d::Zero());
+  tau_ = Eigen::VectorXd::Zero(model_.njoints);
 
   ensure_ode_initialized();
   world_ = dWorldCreate();
   space_ = dSimpleSpaceCreate(nullptr);
   dWorldSetGravity(world_, 0.0, 0.0, -options_.gravity_mps2);
   for (Body& body : bodies_) body.id = dBodyCreate(world_);
-  build_joints_and_geoms();
+  build_joints_and_geoms(collisions);
 }
 
 UrdfWorld::~UrdfWorld() {
@@ -63,59 +73,40 @@ UrdfWorld::~UrdfWorld() {
   if (world_ != nullptr) dWorldDestroy(world_);  // destroys bodies and joints
 }
 
-// Groups links into bodies: a root or movable-joint child starts a group, fixed-joint children
-// join their parent's. Mass, COM and inertia about the COM are merged in the group frame.
-void UrdfWorld::build_bodies() {
-  placement_.assign(tree_.links.size(), LinkPlacement{});
-  std::vector<Eigen::Vector3d> first_moment;  // sum of m * COM, group frame
-  for (std::size_t i = 0; i < tree_.links.size(); ++i) {
-    const UrdfLink& link = tree_.links[i];
-    LinkPlacement& place = placement_[i];
-    if (is_group_start(link)) {
-      place.body = static_cast<int>(bodies_.size());
-      bodies_.push_back(Body{.group_link = static_cast<int>(i)});
-      first_moment.emplace_back(Eigen::Vector3d::Zero());
-    } else {
-      const LinkPlacement& parent = placement_[static_cast<std::size_t>(link.parent)];
-      place.body = parent.body;
-      place.T_GL = parent.T_GL * link.T_PJ;
-    }
-    if (link.has_inertial) {
-      Body& body = bodies_[static_cast<std::size_t>(place.body)];
-      body.mass_kg += link.mass_kg;
-      first_moment[static_cast<std::size_t>(place.body)] +=
-          link.mass_kg * (place.T_GL * link.com_L);
-    }
-  }
+// ODE integrates each body with the inverse of its rotational inertia, so every body needs a
+// mass and a positive definite inertia about its centre of mass. rbd accepts bodies that have
+// neither as long as the mass matrix stays regular (a massless link between two joints, a point
+// mass off the joint axis); ODE cannot simulate them.
+void UrdfWorld::check_bodies() const {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    Body& body = bodies_[b];
-    if (!(body.mass_kg > 0.0)) {
-      throw std::runtime_error(
-          tree_.source + ": " +
-          group_description(tree_.links[static_cast<std::size_t>(body.group_link)]) +
-          ": no <inertial> on it or on the links fixed to it; a moving link needs mass");
+    const control::rbd::Inertia& I = model_.inertia[b];
+    const std::string& link =
+        model_.frames[static_cast<std::size_t>(model_.body_link_frame[b])].name;
+    const std::string where =
+        model_.source + ": link '" + link + "'" +
+        (b == 0 ? " (the root)" : " (moved by joint '" + model_.joint_name[b - 1] + "')");
+    if (!(I.mass > 0.0)) {
+      throw std::runtime_error(where +
+                               ": no mass on it or on the links fixed to it; the ODE world needs "
+                               "mass on every moving body");
     }
-    body.com_G = first_moment[b] / body.mass_kg;
-    total_mass_kg_ += body.mass_kg;
+    const Eigen::Matrix3d I_C = I.inertia_about_com();
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I_C).eigenvalues()(0);
+    // 1e-9 of the trace: far below a real body's smallest moment, above the rounding of
+    // shifting a point mass's inertia to its centre of mass.
+    if (!(smallest > 1e-9 * I_C.trace())) {
+      std::ostringstream os;
+      os << where << ": its rotational inertia about its centre of mass is singular (smallest "
+         << "principal moment " << smallest << " kg m^2, e.g. a lone point mass); the ODE world "
+         << "needs a positive definite one on every body";
+      throw std::runtime_error(os.str());
+    }
   }
 }
 
-void UrdfWorld::build_joints_and_geoms() {
-  // Inertia about each body's COM in its group axes (parallel-axis theorem over the group).
-  std::vector<Eigen::Matrix3d> inertia(bodies_.size(), Eigen::Matrix3d::Zero());
-  for (std::size_t i = 0; i < tree_.links.size(); ++i) {
-    const UrdfLink& link = tree_.links[i];
-    if (!link.has_inertial) continue;
-    const LinkPlacement& place = placement_[i];
-    const Body& body = bodies_[static_cast<std::size_t>(place.body)];
-    const Eigen::Matrix3d R_GL = place.T_GL.linear();
-    const Eigen::Vector3d r = place.T_GL * link.com_L - body.com_G;
-    inertia[static_cast<std::size_t>(place.body)] +=
-        R_GL * link.inertia_com_L * R_GL.transpose() +
-        link.mass_kg * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-  }
+void UrdfWorld::build_joints_and_geoms(const std::vector<UrdfCollision>& collisions) {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    const Eigen::Matrix3d& I = inertia[b];
+    const Eigen::Matrix3d I = model_.inertia[b].inertia_about_com();
     dMass mass;
     dMassSetParameters(&mass, bodies_[b].mass_kg, 0.0, 0.0, 0.0, I(0, 0), I(1, 1), I(2, 2), I(0, 1),
                        I(0, 2), I(1, 2));
@@ -127,19 +118,16 @@ void UrdfWorld::build_joints_and_geoms() {
   const Eigen::VectorXd zeros = Eigen::VectorXd::Zero(tau_.size());
   apply_forward_kinematics(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(),
                            Eigen::Vector3d::Zero(), zeros, zeros);
-  joints_.reserve(tree_.joint_links.size());
-  for (const int joint_link : tree_.joint_links) {
-    const std::size_t li = static_cast<std::size_t>(joint_link);
-    const UrdfLink& link = tree_.links[li];
+  joints_.reserve(static_cast<std::size_t>(model_.njoints));
+  for (std::size_t b = 1; b < bodies_.size(); ++b) {
     // body1 = child, body2 = parent: ODE measures body1 relative to body2 about +axis, which
     // is URDF's sign for q, and dJointAddHingeTorque pushes body1 positively.
-    dBodyID child = bodies_[static_cast<std::size_t>(placement_[li].body)].id;
-    dBodyID parent =
-        bodies_[static_cast<std::size_t>(placement_[static_cast<std::size_t>(link.parent)].body)]
-            .id;
-    const Eigen::Vector3d anchor = T_WL_[li].translation();
-    const Eigen::Vector3d axis = T_WL_[li].linear() * link.axis_J;
-    Joint joint{.link = joint_link, .prismatic = link.joint_type == UrdfJointType::kPrismatic};
+    dBodyID child = bodies_[b].id;
+    dBodyID parent = bodies_[static_cast<std::size_t>(model_.parent[b])].id;
+    const Eigen::Vector3d anchor = T_WB_[b].translation();
+    const Eigen::Vector3d axis = T_WB_[b].linear() * model_.joint_axis[b];
+    const control::rbd::JointType type = model_.joint_type[b];
+    Joint joint{.prismatic = type == control::rbd::JointType::kPrismatic};
     if (joint.prismatic) {
       joint.id = dJointCreateSlider(world_, nullptr);
       dJointAttach(joint.id, child, parent);
@@ -150,9 +138,10 @@ void UrdfWorld::build_joints_and_geoms() {
       dJointSetHingeAnchor(joint.id, anchor.x(), anchor.y(), anchor.z());
       dJointSetHingeAxis(joint.id, axis.x(), axis.y(), axis.z());
     }
-    if (options_.enable_joint_limits && link.joint_type != UrdfJointType::kContinuous) {
-      double lo = link.lower;
-      double hi = link.upper;
+    const control::rbd::JointLimits& limits = model_.limits[b - 1];
+    if (options_.enable_joint_limits && type != control::rbd::JointType::kContinuous) {
+      double lo = limits.lower;
+      double hi = limits.upper;
       if (!joint.prismatic) {  // ODE hinge stops work within [-pi, pi]
         lo = std::max(lo, -std::numbers::pi);
         hi = std::min(hi, std::numbers::pi);
@@ -168,31 +157,32 @@ void UrdfWorld::build_joints_and_geoms() {
     joints_.push_back(joint);
   }
 
-  for (std::size_t i = 0; i < tree_.links.size(); ++i) {
-    const LinkPlacement& place = placement_[i];
-    const Body& body = bodies_[static_cast<std::size_t>(place.body)];
-    for (const UrdfCollision& c : tree_.links[i].collisions) {
-      dGeomID geom = nullptr;
-      switch (c.shape) {
-        case UrdfCollision::Shape::kBox:
-          geom = dCreateBox(space_, c.size_m.x(), c.size_m.y(), c.size_m.z());
-          break;
-        case UrdfCollision::Shape::kSphere:
-          geom = dCreateSphere(space_, c.size_m.x());
-          break;
-        case UrdfCollision::Shape::kCylinder:  // both along z
-          geom = dCreateCylinder(space_, c.size_m.x(), c.size_m.y());
-          break;
-      }
-      dGeomSetBody(geom, body.id);
-      // Body frame: at the group COM with the group axes.
-      const Eigen::Isometry3d T_bC = Eigen::Translation3d(-body.com_G) * place.T_GL * c.T_LC;
-      dGeomSetOffsetPosition(geom, T_bC.translation().x(), T_bC.translation().y(),
-                             T_bC.translation().z());
-      dMatrix3 R;
-      to_ode_rotation(T_bC.linear(), R);
-      dGeomSetOffsetRotation(geom, R);
+  for (const UrdfCollision& c : collisions) {
+    const int frame = control::rbd::frame_index(model_, c.link);
+    if (frame < 0) continue;  // not reachable: the reader keeps every link as a frame
+    const control::rbd::Frame& f = model_.frames[static_cast<std::size_t>(frame)];
+    const Body& body = bodies_[static_cast<std::size_t>(f.body)];
+    dGeomID geom = nullptr;
+    switch (c.shape) {
+      case UrdfCollision::Shape::kBox:
+        geom = dCreateBox(space_, c.size_m.x(), c.size_m.y(), c.size_m.z());
+        break;
+      case UrdfCollision::Shape::kSphere:
+        geom = dCreateSphere(space_, c.size_m.x());
+        break;
+      case UrdfCollision::Shape::kCylinder:  // both along z
+        geom = dCreateCylinder(space_, c.size_m.x(), c.size_m.y());
+        break;
     }
+    dGeomSetBody(geom, body.id);
+    // ODE body frame: at the body's COM with the rbd body's axes.
+    const Eigen::Isometry3d T_bC =
+        Eigen::Translation3d(-body.com_G) * to_isometry(f.placement) * c.T_LC;
+    dGeomSetOffsetPosition(geom, T_bC.translation().x(), T_bC.translation().y(),
+                           T_bC.translation().z());
+    dMatrix3 R;
+    to_ode_rotation(T_bC.linear(), R);
+    dGeomSetOffsetRotation(geom, R);
   }
 
   if (options_.fixed_base) {
@@ -202,50 +192,47 @@ void UrdfWorld::build_joints_and_geoms() {
   }
 }
 
+// Poses and origin velocities of the rbd body frames through the tree, then the ODE bodies
+// (at the COM) from them.
 void UrdfWorld::apply_forward_kinematics(const Eigen::Isometry3d& T_WB,
                                          const Eigen::Vector3d& v_WB_W,
                                          const Eigen::Vector3d& w_WB_W, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qd) {
-  for (std::size_t i = 0; i < tree_.links.size(); ++i) {
-    const UrdfLink& link = tree_.links[i];
-    if (link.parent < 0) {
-      T_WL_[i] = T_WB;
-      v_WL_W_[i] = v_WB_W;
-      w_WL_W_[i] = w_WB_W;
-      continue;
-    }
-    const std::size_t p = static_cast<std::size_t>(link.parent);
-    const Eigen::Isometry3d T_WJ = T_WL_[p] * link.T_PJ;  // joint frame at q = 0
-    const Eigen::Vector3d axis_W = T_WJ.linear() * link.axis_J;
-    T_WL_[i] = T_WJ;
-    w_WL_W_[i] = w_WL_W_[p];
-    if (link.movable_index >= 0) {
-      const double qi = q(link.movable_index);
-      const double qdi = qd(link.movable_index);
-      if (link.joint_type == UrdfJointType::kPrismatic) {
-        T_WL_[i].translation() += axis_W * qi;
-      } else {
-        T_WL_[i].linear() = T_WJ.linear() * Eigen::AngleAxisd(qi, link.axis_J).toRotationMatrix();
-        w_WL_W_[i] += axis_W * qdi;
-      }
-      v_WL_W_[i] = v_WL_W_[p] + w_WL_W_[p].cross(T_WL_[i].translation() - T_WL_[p].translation());
-      if (link.joint_type == UrdfJointType::kPrismatic) v_WL_W_[i] += axis_W * qdi;
+  T_WB_[0] = T_WB;
+  v_WB_W_[0] = v_WB_W;
+  w_WB_W_[0] = w_WB_W;
+  for (std::size_t b = 1; b < bodies_.size(); ++b) {
+    const std::size_t p = static_cast<std::size_t>(model_.parent[b]);
+    const control::rbd::Transform& X_PJ = model_.joint_placement[b];
+    const Eigen::Vector3d& axis_J = model_.joint_axis[b];
+    Eigen::Isometry3d T_WJ = T_WB_[p];  // joint frame at q = 0
+    T_WJ.translation() += T_WB_[p].linear() * X_PJ.p;
+    T_WJ.linear() = T_WB_[p].linear() * X_PJ.R;
+    const Eigen::Vector3d axis_W = T_WJ.linear() * axis_J;
+    const Eigen::Index j = static_cast<Eigen::Index>(b - 1);
+    T_WB_[b] = T_WJ;
+    w_WB_W_[b] = w_WB_W_[p];
+    if (model_.joint_type[b] == control::rbd::JointType::kPrismatic) {
+      T_WB_[b].translation() += axis_W * q(j);
     } else {
-      v_WL_W_[i] = v_WL_W_[p] + w_WL_W_[p].cross(T_WL_[i].translation() - T_WL_[p].translation());
+      T_WB_[b].linear() = T_WJ.linear() * Eigen::AngleAxisd(q(j), axis_J).toRotationMatrix();
+      w_WB_W_[b] += axis_W * qd(j);
     }
+    v_WB_W_[b] = v_WB_W_[p] + w_WB_W_[p].cross(T_WB_[b].translation() - T_WB_[p].translation());
+    if (model_.joint_type[b] == control::rbd::JointType::kPrismatic) v_WB_W_[b] += axis_W * qd(j);
   }
-  for (const Body& body : bodies_) {
-    const std::size_t g = static_cast<std::size_t>(body.group_link);
-    const Eigen::Matrix3d& R_WG = T_WL_[g].linear();
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const Body& body = bodies_[b];
+    const Eigen::Matrix3d& R_WG = T_WB_[b].linear();
     const Eigen::Vector3d r_W = R_WG * body.com_G;
-    const Eigen::Vector3d p = T_WL_[g].translation() + r_W;
-    const Eigen::Vector3d v = v_WL_W_[g] + w_WL_W_[g].cross(r_W);
+    const Eigen::Vector3d p = T_WB_[b].translation() + r_W;
+    const Eigen::Vector3d v = v_WB_W_[b] + w_WB_W_[b].cross(r_W);
     const Eigen::Quaterniond quat(R_WG);
     const dQuaternion ode_quat = {quat.w(), quat.x(), quat.y(), quat.z()};
     dBodySetPosition(body.id, p.x(), p.y(), p.z());
     dBodySetQuaternion(body.id, ode_quat);
     dBodySetLinearVel(body.id, v.x(), v.y(), v.z());
-    dBodySetAngularVel(body.id, w_WL_W_[g].x(), w_WL_W_[g].y(), w_WL_W_[g].z());
+    dBodySetAngularVel(body.id, w_WB_W_[b].x(), w_WB_W_[b].y(), w_WB_W_[b].z());
   }
 }
 
@@ -253,7 +240,7 @@ void UrdfWorld::set_state(const Eigen::Vector3d& p_WB, const Eigen::Quaterniond&
                           const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& w_WB_W,
                           const Eigen::VectorXd& q_joints, const Eigen::VectorXd& qd_joints) {
   if (q_joints.size() != tau_.size() || qd_joints.size() != tau_.size()) {
-    throw std::invalid_argument(tree_.source + ": set_state: expected " +
+    throw std::invalid_argument(model_.source + ": set_state: expected " +
                                 std::to_string(tau_.size()) + " joint positions and velocities");
   }
   Eigen::Isometry3d T_WB = Eigen::Isometry3d::Identity();
@@ -328,12 +315,12 @@ Eigen::VectorXd UrdfWorld::joint_velocities() const {
 void UrdfWorld::link_state(std::size_t link_index, Eigen::Vector3d& p_WL,
                            Eigen::Quaterniond& quat_WL, Eigen::Vector3d& v_WL_W,
                            Eigen::Vector3d& w_WL_W) const {
-  const LinkPlacement& place = placement_[link_index];
-  const Body& body = bodies_[static_cast<std::size_t>(place.body)];
+  const control::rbd::Frame& frame = model_.frames[link_index];
+  const Body& body = bodies_[static_cast<std::size_t>(frame.body)];
   const Eigen::Quaterniond quat_WG = body_quaternion(body.id);
   const Eigen::Vector3d p_Wb = to_eigen(dBodyGetPosition(body.id));
-  p_WL = p_Wb + quat_WG * (place.T_GL.translation() - body.com_G);
-  quat_WL = quat_WG * Eigen::Quaterniond(place.T_GL.linear());
+  p_WL = p_Wb + quat_WG * (frame.placement.p - body.com_G);
+  quat_WL = quat_WG * Eigen::Quaterniond(frame.placement.R);
   w_WL_W = to_eigen(dBodyGetAngularVel(body.id));
   v_WL_W = to_eigen(dBodyGetLinearVel(body.id)) + w_WL_W.cross(p_WL - p_Wb);
 }
@@ -372,16 +359,18 @@ void UrdfWorld::momentum(Eigen::Vector3d& linear_W, Eigen::Vector3d& angular_W) 
   }
 }
 
-const std::string& UrdfWorld::joint_name(std::size_t i) const {
-  return tree_.links[static_cast<std::size_t>(tree_.joint_links[i])].joint_name;
+const std::string& UrdfWorld::joint_name(std::size_t i) const { return model_.joint_name[i]; }
+
+int UrdfWorld::joint_index(std::string_view name) const {
+  return control::rbd::joint_index(model_, name);
 }
 
-int UrdfWorld::joint_index(std::string_view name) const { return tree_.joint_index(name); }
-
-int UrdfWorld::link_index(std::string_view name) const { return tree_.link_index(name); }
+int UrdfWorld::link_index(std::string_view name) const {
+  return control::rbd::frame_index(model_, name);
+}
 
 dBodyID UrdfWorld::body(std::size_t link_index) const {
-  return bodies_[static_cast<std::size_t>(placement_[link_index].body)].id;
+  return bodies_[static_cast<std::size_t>(model_.frames[link_index].body)].id;
 }
 
 }  // namespace moth::plant::ode

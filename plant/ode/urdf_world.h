@@ -1,13 +1,14 @@
 #pragma once
-// A URDF robot as ODE rigid bodies and joints: one free-floating root (or a root fixed to the
-// world), one hinge or slider per movable URDF joint, fixed-joint children merged into their
-// parent body. The humanoid plant adds contacts and joint servos on top of this; control/rbd
-// uses it as an independent dynamics oracle.
+// A URDF robot as ODE rigid bodies and joints, built from control/rbd's Model (the one URDF
+// reader: same checks, same locked joints, same merged bodies): one free-floating root (or a
+// root fixed to the world), one hinge or slider per rbd joint, links merged as rbd merges them
+// (fixed joints, and joints the loader locked). The humanoid plant adds contacts and joint servos
+// on top of this; control/rbd uses it as an independent dynamics oracle.
 //
 // Conventions (those of URDF):
-//   - joint order: movable joints (revolute, continuous, prismatic) in depth-first pre-order of
-//     the tree, siblings in the order urdfdom lists them (alphabetical by joint name);
-//   - link order: every link, fixed-joint frames included, in the same traversal (0 = root);
+//   - joint order: rbd's (joint i moves rbd body i + 1): movable joints in depth-first pre-order
+//     of the tree, siblings in the order urdfdom lists them (alphabetical by joint name);
+//   - link order: rbd's frames, every link in the same traversal (0 = root);
 //   - q = 0 is the URDF zero pose; q > 0 turns (slides) the child about (along) +axis, the
 //     axis being given in the joint frame; tau > 0 pushes q positive;
 //   - continuous joints read back wrapped to (-pi, pi];
@@ -15,7 +16,7 @@
 //     origin, not of its centre of mass.
 //
 // ODE needs each body's centre of mass at the body position, so a body sits at the COM of its
-// link group (the link plus the links fixed to it) with the axes of that group's first link;
+// rbd body (the link plus the links fixed to it) with the axes of that body's link frame;
 // link frames are converted to and from it. The RT-path members (step, set_joint_torques, the
 // Ref-taking readers, link_state, base_state, set_state) do not allocate.
 #include <ode/ode.h>
@@ -27,7 +28,9 @@
 #include <string_view>
 #include <vector>
 
-#include "plant/ode/urdf_tree.h"
+#include "control/rbd/model.h"
+#include "control/rbd/urdf_loader.h"
+#include "plant/ode/urdf_collisions.h"
 
 namespace moth::plant::ode {
 
@@ -35,14 +38,16 @@ struct UrdfWorldOptions {
   double gravity_mps2 = 9.81;        // along -z of the world
   bool fixed_base = false;           // weld the root body to the world at its set_state pose
   bool enable_joint_limits = false;  // URDF <limit> lower/upper as ODE stops (not continuous)
+  control::rbd::UrdfOptions urdf{};  // how the reader treats massless and mimic joints
 };
 
 class UrdfWorld {
  public:
-  // Loads the URDF and builds the world at the zero pose, root frame at the world origin.
-  // Throws std::runtime_error naming the file and the URDF element on bad input, including a
-  // moving link group (a link moved by a joint, or the root, with the links fixed to it) that
-  // has no <inertial>.
+  // Loads the URDF (control::rbd::load_urdf_file with options.urdf) and builds the world at the
+  // zero pose, root frame at the world origin. Throws std::runtime_error naming the file and
+  // the URDF element on bad input: the reader's UrdfError, a mesh collision, or a body that ODE
+  // cannot integrate (no mass, or a rotational inertia about its centre of mass that is not
+  // positive definite, e.g. a lone point mass: rbd accepts it, ODE's inverse inertia does not).
   UrdfWorld(const std::string& urdf_path, const UrdfWorldOptions& options);
   ~UrdfWorld();
   UrdfWorld(const UrdfWorld&) = delete;
@@ -51,10 +56,11 @@ class UrdfWorld {
   std::size_t joint_count() const { return joints_.size(); }
   const std::string& joint_name(std::size_t i) const;
   int joint_index(std::string_view name) const;  // -1 if none
-  std::size_t link_count() const { return tree_.links.size(); }
-  const std::string& link_name(std::size_t i) const { return tree_.links[i].name; }
-  int link_index(std::string_view name) const;    // -1 if none
-  const UrdfTree& tree() const { return tree_; }  // limits, inertias, structure
+  std::size_t link_count() const { return model_.frames.size(); }
+  const std::string& link_name(std::size_t i) const { return model_.frames[i].name; }
+  int link_index(std::string_view name) const;  // -1 if none
+  // The rbd model it was built from: limits, inertias, structure, locked joints.
+  const control::rbd::Model& model() const { return model_; }
 
   // Base = URDF root link: pose of the root link frame (not its COM) in world, linear velocity
   // of its origin and angular velocity, both in world coordinates. Sets every body's pose and
@@ -97,40 +103,34 @@ class UrdfWorld {
  private:
   struct Body {
     dBodyID id{nullptr};
-    int group_link{-1};                              // link whose axes the body takes
-    Eigen::Vector3d com_G{Eigen::Vector3d::Zero()};  // COM in the group link's frame
+    Eigen::Vector3d com_G{Eigen::Vector3d::Zero()};  // COM in the rbd body frame
     double mass_kg{0.0};
-  };
-  struct LinkPlacement {
-    int body{-1};
-    Eigen::Isometry3d T_GL{Eigen::Isometry3d::Identity()};  // link frame in the group frame
   };
   struct Joint {
     dJointID id{nullptr};
-    int link{-1};  // child link
     bool prismatic{false};
   };
 
-  void build_bodies();
-  void build_joints_and_geoms();
+  void check_bodies() const;
+  void build_joints_and_geoms(const std::vector<UrdfCollision>& collisions);
   void apply_forward_kinematics(const Eigen::Isometry3d& T_WB, const Eigen::Vector3d& v_WB_W,
                                 const Eigen::Vector3d& w_WB_W, const Eigen::VectorXd& q,
                                 const Eigen::VectorXd& qd);
 
-  UrdfTree tree_;
+  control::rbd::Model model_;
   UrdfWorldOptions options_;
   dWorldID world_{nullptr};
   dSpaceID space_{nullptr};
   dJointID base_weld_{nullptr};
-  std::vector<Body> bodies_;
-  std::vector<LinkPlacement> placement_;  // per link
-  std::vector<Joint> joints_;             // per movable joint
+  std::vector<Body> bodies_;   // per rbd body
+  std::vector<Joint> joints_;  // per rbd joint
   Eigen::VectorXd tau_;
   double total_mass_kg_{0.0};
-  // set_state scratch, sized at construction: each link's frame and origin velocity in world.
-  std::vector<Eigen::Isometry3d> T_WL_;
-  std::vector<Eigen::Vector3d> v_WL_W_;
-  std::vector<Eigen::Vector3d> w_WL_W_;
+  // set_state scratch, sized at construction: each body frame's pose and origin velocity in
+  // world.
+  std::vector<Eigen::Isometry3d> T_WB_;
+  std::vector<Eigen::Vector3d> v_WB_W_;
+  std::vector<Eigen::Vector3d> w_WB_W_;
 };
 
 }  // namespace moth::plant::ode

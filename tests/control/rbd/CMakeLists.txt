@@ -2,6 +2,8 @@
 # config/robots/ (skipped, with a message, when those are absent).
 moth_add_test(control_rbd_urdf_loader_test SOURCES urdf_loader_test.cc
               LIBS moth_control_rbd LABELS unit)
+moth_add_test(control_rbd_urdf_features_test SOURCES urdf_features_test.cc
+              LIBS moth_control_rbd LABELS unit)
 moth_add_test(control_rbd_kinematics_test SOURCES kinematics_test.cc
               LIBS moth_control_rbd LABELS unit)
 moth_add_test(control_rbd_dynamics_test SOURCES dynamics_test.cc

@@ -146,7 +146,9 @@ TEST_P(RbdFreeFloating, GeneralizedJacobianMatchesFiniteDifferences) {
               Status::kOk);
     generalized_jacobian(model_, data_fd, f, J_fd, jdot_fd);
     const Vector6 minus = J_fd * qd_;
-    EXPECT_LT((jdot - (plus - minus) / (2 * kStep)).norm(), kFdTol) << name;
+    // Relative: truncation scales with the quantity (J̇* qd reaches ~150 on the 2 kg hand carrying
+    // tonne-sized virtual masses, where the light fingers drag the base hard).
+    EXPECT_LT((jdot - (plus - minus) / (2 * kStep)).norm(), kFdTol * (1.0 + jdot.norm())) << name;
   }
 }
 
@@ -213,9 +215,16 @@ TEST_P(RbdFreeFloating, SupportJacobianHoldsTheSupportStill) {
   const std::set<int> t =
       supporting_bodies(model_, model_.frames[static_cast<std::size_t>(target())].body);
   for (int j = 0; j < n; ++j) {
-    const bool on_path = (s.count(j + 1) != 0) != (t.count(j + 1) != 0);
-    if (!on_path) {
+    const bool on_support = s.count(j + 1) != 0;
+    const bool on_target = t.count(j + 1) != 0;
+    if (!on_support && !on_target) {
       EXPECT_EQ(J.col(j).norm(), 0.0) << model_.joint_name[static_cast<std::size_t>(j)];
+    } else if (on_support && on_target) {
+      // A joint below both (the hand's wrist carries the support finger and the target jaw):
+      // its column is the target's minus the base's share, two equal products that round
+      // differently, so zero to rounding of |J|.
+      EXPECT_LT(J.col(j).norm(), 1e-12 * (1.0 + J.norm()))
+          << model_.joint_name[static_cast<std::size_t>(j)];
     }
   }
 

@@ -158,11 +158,12 @@ TEST_P(RbdKinematics, CenterOfMassJacobianMatchesFiniteDifferences) {
   Data data(model_), data_pm(model_);
   const Eigen::VectorXd q = random_configuration(model_, rng);
   jacobian_center_of_mass(model_, data, q);
-  // The centre of mass from the bodies' own centres, without the subtree sums.
+  // The centre of mass from the bodies' first moments (h = m c, also for a massless body),
+  // without the subtree sums.
   Vector3 sum = Vector3::Zero();
   for (int b = 0; b < model_.nbodies; ++b) {
     const std::size_t bu = static_cast<std::size_t>(b);
-    sum += model_.inertia[bu].mass * (data.oMi[bu].R * model_.inertia[bu].com() + data.oMi[bu].p);
+    sum += data.oMi[bu].R * model_.inertia[bu].h + model_.inertia[bu].mass * data.oMi[bu].p;
   }
   EXPECT_LT((data.com_W - sum / model_.mass_kg).norm(), kExactTol);
   for (int k = 0; k < model_.nv; ++k) {

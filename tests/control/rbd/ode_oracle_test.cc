@@ -120,10 +120,11 @@ Case make_case(const Model& model, bool fixed_base, std::mt19937& rng) {
   return c;
 }
 
-std::unique_ptr<UrdfWorld> make_world(const std::string& path, bool fixed_base) {
+std::unique_ptr<UrdfWorld> make_world(const std::string& param, bool fixed_base) {
   UrdfWorldOptions options;
   options.fixed_base = fixed_base;
-  auto world = std::make_unique<UrdfWorld>(path, options);
+  options.urdf = model_options(param);
+  auto world = std::make_unique<UrdfWorld>(model_file(param), options);
   dWorldSetERP(world->world(), 0.0);
   dWorldSetCFM(world->world(), 0.0);
   return world;
@@ -164,7 +165,7 @@ TEST_P(RbdOdeOracle, RneaTorquesProduceTheRequestedAcceleration) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, RbdOdeOracle, ::testing::ValuesIn(all_model_paths()), model_label);
+INSTANTIATE_TEST_SUITE_P(Models, RbdOdeOracle, ::testing::ValuesIn(ode_model_paths()), model_label);
 
 }  // namespace
 }  // namespace moth::control::rbd::testing

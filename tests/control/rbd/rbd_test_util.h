@@ -24,24 +24,54 @@ inline std::string robot_urdf(const std::string& name) {
   return std::string(MOTH_SOURCE_DIR) + "/config/robots/" + name + ".urdf";
 }
 
-// The hand-written test shapes and the humanoids (authored separately in config/robots/).
+// A test model is a URDF path, optionally followed by "|regularize": loaded with
+// massless_joints: regularize instead of the default lock.
+constexpr const char* kRegularizeSuffix = "|regularize";
+
+inline std::string model_file(const std::string& param) { return param.substr(0, param.find('|')); }
+
+inline UrdfOptions model_options(const std::string& param) {
+  UrdfOptions options;
+  if (param.find(kRegularizeSuffix) != std::string::npos) {
+    options.massless_joints = MasslessJoints::kRegularize;
+  }
+  return options;
+}
+
+// Models that ODE can simulate too (every body has mass and a positive definite inertia): the
+// hand-written test shapes, the hand with its massless thumb both locked and regularised, and
+// the humanoids (authored separately in config/robots/).
+inline std::vector<std::string> ode_model_paths() {
+  return {test_urdf("pendulum"), test_urdf("double_pendulum"),
+          test_urdf("branched"), test_urdf("chain"),
+          test_urdf("hand"),     test_urdf("hand") + kRegularizeSuffix,
+          robot_urdf("hrp2"),    robot_urdf("hrp2a")};
+}
+
+// Every model the rbd oracles run on: the above, and bodies only rbd accepts (a massless link
+// between two joints, a body of point masses).
 inline std::vector<std::string> all_model_paths() {
-  return {test_urdf("pendulum"), test_urdf("double_pendulum"), test_urdf("branched"),
-          test_urdf("chain"),    robot_urdf("hrp2"),           robot_urdf("hrp2a")};
+  std::vector<std::string> paths = ode_model_paths();
+  paths.push_back(test_urdf("point_masses"));
+  return paths;
 }
 
 inline std::string model_label(const ::testing::TestParamInfo<std::string>& info) {
-  return std::filesystem::path(info.param).stem().string();
+  const std::string stem = std::filesystem::path(model_file(info.param)).stem().string();
+  return model_options(info.param).massless_joints == MasslessJoints::kRegularize
+             ? stem + "_regularize"
+             : stem;
 }
 
 // Loads the parameter's model, or skips when a humanoid file is not there.
 class ModelTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(GetParam())) {
-      GTEST_SKIP() << GetParam() << " is absent (config/robots/ is authored separately)";
+    const std::string file = model_file(GetParam());
+    if (!std::filesystem::exists(file)) {
+      GTEST_SKIP() << file << " is absent (config/robots/ is authored separately)";
     }
-    model_ = load_urdf_file(GetParam());
+    model_ = load_urdf_file(file, model_options(GetParam()));
   }
   Model model_;
 };

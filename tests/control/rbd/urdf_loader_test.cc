@@ -120,9 +120,9 @@ TEST(RbdUrdfLoader, Humanoids) {
   }
 }
 
-std::string load_error(const std::string& name) {
+std::string load_error(const std::string& name, const UrdfOptions& options = {}) {
   try {
-    (void)load_urdf_file(test_urdf(name));
+    (void)load_urdf_file(test_urdf(name), options);
   } catch (const UrdfError& e) {
     return e.what();
   }
@@ -130,10 +130,25 @@ std::string load_error(const std::string& name) {
   return {};
 }
 
+UrdfOptions massless(MasslessJoints policy) {
+  UrdfOptions options;
+  options.massless_joints = policy;
+  return options;
+}
+
+// A moving link without mass: by default its joint is locked (a massless leaf chain); with
+// massless_joints: error the message says which link, which joint, and that there is no
+// <inertial> at all.
 TEST(RbdUrdfLoaderErrors, MissingInertialOnAMovingLinkNamesTheLinkAndJoint) {
-  EXPECT_THAT(load_error("bad_missing_inertial"),
+  EXPECT_THAT(load_error("bad_missing_inertial", massless(MasslessJoints::kError)),
               AllOf(HasSubstr("bad_missing_inertial.urdf:12:"), HasSubstr("link 'forearm'"),
-                    HasSubstr("joint 'elbow'"), HasSubstr("no <inertial>")));
+                    HasSubstr("joint 'elbow'"), HasSubstr("it has no <inertial>"),
+                    HasSubstr("massless_joints: lock")));
+  const Model model = load_urdf_file(test_urdf("bad_missing_inertial"));
+  EXPECT_EQ(model.njoints, 0);
+  ASSERT_EQ(model.locked_joints.size(), 1u);
+  EXPECT_EQ(model.locked_joints[0].name, "elbow");
+  EXPECT_EQ(model.locked_joints[0].reason, LockReason::kMassless);
 }
 
 TEST(RbdUrdfLoaderErrors, LoopNamesBothJoints) {
@@ -149,12 +164,51 @@ TEST(RbdUrdfLoaderErrors, UnknownJointTypeNamesTheJointAndType) {
                     HasSubstr("unknown joint type 'spherical'")));
 }
 
-TEST(RbdUrdfLoaderErrors, NonPositiveDefiniteInertiaNamesTheLink) {
-  EXPECT_THAT(load_error("bad_inertia"),
-              AllOf(HasSubstr("bad_inertia.urdf:7:"), HasSubstr("link 'lever'"),
-                    HasSubstr("not positive definite"), HasSubstr("-0.01")));
-  EXPECT_THAT(load_error("bad_mass"),
-              AllOf(HasSubstr("link 'lever'"), HasSubstr("mass must be positive, got -2")));
+TEST(RbdUrdfLoaderErrors, UnsupportedJointTypesNameTheJoint) {
+  EXPECT_THAT(load_error("bad_floating"),
+              AllOf(HasSubstr("bad_floating.urdf:5:"), HasSubstr("joint 'free_joint'"),
+                    HasSubstr("'floating' is not supported")));
+  EXPECT_THAT(load_error("bad_planar"),
+              AllOf(HasSubstr("joint 'plane_joint'"), HasSubstr("'planar' is not supported")));
+  EXPECT_THAT(load_error("bad_unknown_type"),
+              AllOf(HasSubstr("bad_unknown_type.urdf:5:"), HasSubstr("joint 'ball_joint'"),
+                    HasSubstr("unknown joint type 'ball'")));
+}
+
+TEST(RbdUrdfLoaderErrors, BadMassesAndInertiasNameTheLink) {
+  EXPECT_THAT(
+      load_error("bad_inertia"),
+      AllOf(HasSubstr("bad_inertia.urdf:7:"), HasSubstr("link 'lever' <inertial> <inertia>"),
+            HasSubstr("not positive semi-definite"), HasSubstr("-0.01")));
+  EXPECT_THAT(load_error("bad_mass"), AllOf(HasSubstr("link 'lever' <inertial> <mass>"),
+                                            HasSubstr("expected a value >= 0, got -2")));
+  EXPECT_THAT(load_error("bad_triangle"),
+              AllOf(HasSubstr("bad_triangle.urdf:12:"), HasSubstr("link 'link1' <inertial>"),
+                    HasSubstr("triangle inequality"), HasSubstr("0.05")));
+}
+
+// The checks run on the merged body: 'core' alone breaks the triangle inequality and, fixed to
+// 'shell' at the same centre of mass, so does the merged body (0.02, 0.02, 0.06 kg m^2).
+TEST(RbdUrdfLoaderErrors, MergedBodyInertiaIsChecked) {
+  EXPECT_THAT(load_error("bad_merged_triangle"),
+              AllOf(HasSubstr("bad_merged_triangle.urdf:14: link 'shell'"),
+                    HasSubstr("links fixed to it ('shell', 'core')"),
+                    HasSubstr("triangle inequality"), HasSubstr("0.06")));
+}
+
+// A point mass on its joint axis: the body is valid, the mass matrix is not.
+TEST(RbdUrdfLoaderErrors, PointMassOnTheJointAxisMakesMSingular) {
+  EXPECT_THAT(
+      load_error("bad_point_mass_on_axis"),
+      AllOf(HasSubstr("bad_point_mass_on_axis.urdf:6: joint 'spin'"),
+            HasSubstr("moving link 'weight'"), HasSubstr("mass matrix at q = 0 is singular"),
+            HasSubstr("no inertia about its axis")));
+}
+
+TEST(RbdUrdfLoaderErrors, MimicOfAnUnknownJoint) {
+  EXPECT_THAT(load_error("bad_mimic"),
+              AllOf(HasSubstr("bad_mimic.urdf:5: joint 'follower' <mimic>"),
+                    HasSubstr("no joint named 'leader'")));
 }
 
 TEST(RbdUrdfLoaderErrors, UnreadableAndMalformedFiles) {

@@ -40,10 +40,9 @@ inline void random_joint_state(const UrdfWorld& world, double fraction, double q
   q.resize(n);
   qd.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const UrdfLink& link =
-        world.tree().links[static_cast<std::size_t>(world.tree().joint_links[i])];
-    const double lo = std::isfinite(link.lower) ? link.lower : -3.0;
-    const double hi = std::isfinite(link.upper) ? link.upper : 3.0;
+    const control::rbd::JointLimits& limits = world.model().limits[static_cast<std::size_t>(i)];
+    const double lo = std::isfinite(limits.lower) ? limits.lower : -3.0;
+    const double hi = std::isfinite(limits.upper) ? limits.upper : 3.0;
     q(i) = 0.5 * (lo + hi) + 0.5 * fraction * (hi - lo) * unit(rng);
     qd(i) = qd_max * unit(rng);
   }

@@ -84,14 +84,16 @@ void expect_named_frames(const UrdfWorld& world, const std::string& palm) {
 }
 
 void expect_plausible_limits(const UrdfWorld& world) {
-  for (const int li : world.tree().joint_links) {
-    const UrdfLink& link = world.tree().links[static_cast<std::size_t>(li)];
-    EXPECT_LE(link.lower, 0.0) << link.joint_name;  // the zero pose is inside every range
-    EXPECT_GE(link.upper, 0.0) << link.joint_name;
-    EXPECT_LT(link.lower, link.upper) << link.joint_name;
-    EXPECT_GT(link.velocity, 0.0) << link.joint_name;
-    EXPECT_GT(link.effort, 0.0) << link.joint_name;
-    EXPECT_EQ(link.joint_type, UrdfJointType::kRevolute) << link.joint_name;
+  const control::rbd::Model& model = world.model();
+  for (std::size_t j = 0; j < world.joint_count(); ++j) {
+    const control::rbd::JointLimits& limits = model.limits[j];
+    const std::string& name = world.joint_name(j);
+    EXPECT_LE(limits.lower, 0.0) << name;  // the zero pose is inside every range
+    EXPECT_GE(limits.upper, 0.0) << name;
+    EXPECT_LT(limits.lower, limits.upper) << name;
+    EXPECT_GT(limits.velocity, 0.0) << name;
+    EXPECT_GT(limits.effort, 0.0) << name;
+    EXPECT_EQ(model.joint_type[j + 1], control::rbd::JointType::kRevolute) << name;
   }
 }
 

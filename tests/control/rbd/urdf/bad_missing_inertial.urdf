@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
-<!-- Error class: a moving link without mass. 'forearm' is moved by 'elbow' and has no
-     <inertial>, nor a link fixed to it that has one. -->
+<!-- A massless leaf chain: 'forearm' is moved by 'elbow' and has no <inertial>, nor has the
+     link fixed to it. Refused with massless_joints: error; locked by default. -->
 <robot name="bad_missing_inertial">
   <link name="upper_arm"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
   <joint name="elbow" type="revolute">
