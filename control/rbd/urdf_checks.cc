@@ -23,7 +23,8 @@ const std::string& body_link(const Model& model, int body) {
 }  // namespace
 
 void check_body_inertias(const Model& model, const std::vector<LinkMass>& links,
-                         const Locator& at_link) {
+                         const Locator& at_link, bool triangle_is_error,
+                         std::vector<std::string>& warnings) {
   for (int b = 0; b < model.nbodies; ++b) {
     double mass = 0.0;
     Vector3 first_moment = Vector3::Zero();
@@ -71,7 +72,8 @@ void check_body_inertias(const Model& model, const std::vector<LinkMass>& links,
     }
     os << " (principal moments " << moments(0) << ", " << moments(1) << ", " << moments(2)
        << " kg m^2 about the centre of mass)";
-    throw UrdfError(os.str());
+    if (!semi_definite || triangle_is_error) throw UrdfError(os.str());
+    warnings.push_back(os.str() + "; loaded anyway (inertia_triangle: warn)");
   }
 }
 

@@ -21,10 +21,12 @@ struct LinkMass {
 using Locator = std::function<std::string(const std::string& name)>;
 
 // Each body's rotational inertia about its centre of mass, summed from its links by the
-// parallel-axis theorem: positive semi-definite, and the largest principal moment at most the
-// sum of the other two.
+// parallel-axis theorem: positive semi-definite (else UrdfError), and the largest principal
+// moment at most the sum of the other two (else UrdfError if triangle_is_error, a warning in
+// `warnings` otherwise: M stays positive definite, only the data is physically impossible).
 void check_body_inertias(const Model& model, const std::vector<LinkMass>& links,
-                         const Locator& at_link);
+                         const Locator& at_link, bool triangle_is_error,
+                         std::vector<std::string>& warnings);
 
 // M at q = 0 is positive definite; a failing pivot (factorising from the leaves up) names the
 // joint, or the floating base.

@@ -345,7 +345,9 @@ Model load_urdf_string(const std::string& xml, const std::string& source,
   }
   const urdf_detail::Locator at_link = [&](const std::string& n) { return index.at_link(n); };
   const urdf_detail::Locator at_joint = [&](const std::string& n) { return index.at_joint(n); };
-  urdf_detail::check_body_inertias(model, builder.link_masses(), at_link);
+  urdf_detail::check_body_inertias(model, builder.link_masses(), at_link,
+                                   options.inertia_triangle == InertiaTriangle::kError,
+                                   model.warnings);
   regularize(model, options);
   model.mass_kg = 0.0;
   for (const Inertia& I : model.inertia) model.mass_kg += I.mass;

@@ -11,8 +11,10 @@
 // Mass properties are checked where physics needs them, not per link:
 //   - per link: a mass that is negative or not finite, a tensor entry that is not finite;
 //   - per merged body (a moving link with the links fixed to it): its rotational inertia about
-//     its centre of mass must be positive semi-definite and obey the triangle inequality. A
-//     point mass (mass > 0, zero tensor) is a valid link and a valid body;
+//     its centre of mass must be positive semi-definite and should obey the triangle inequality
+//     (UrdfOptions::inertia_triangle: a warning by default, as public files break it, e.g.
+//     Romeo's right arm; an error on request). A point mass (mass > 0, zero tensor) is a valid
+//     link and a valid body;
 //   - the whole tree: the mass matrix at q = 0 must be positive definite. It is factorised from
 //     the leaves up, so a failing pivot names the joint whose moving subtree has no inertia about
 //     (or mass along) its axis, e.g. a point mass on the joint axis.
@@ -52,9 +54,14 @@ enum class MimicJoints : std::uint8_t {
   kIndependent,  // ignore <mimic>: an independent DOF (warned)
 };
 
+// A body whose principal moments break the triangle inequality (no rigid body has them, but M
+// stays positive definite): warn (Model::warnings) or refuse.
+enum class InertiaTriangle : std::uint8_t { kWarn, kError };
+
 struct UrdfOptions {
   MasslessJoints massless_joints{MasslessJoints::kLock};
   MimicJoints mimic_joints{MimicJoints::kLock};
+  InertiaTriangle inertia_triangle{InertiaTriangle::kWarn};
   // kRegularize: each massless body gets this mass at its joint origin, with rotational
   // inertia mass x radius^2 about every axis (1 g, 1 cm: 1e-7 kg m^2, a finger phalanx's order).
   double regularization_mass_kg{1e-3};

@@ -1,4 +1,5 @@
-// moth robot info FILE.urdf [--massless lock|regularize|error] [--mimic lock|independent]: a
+// moth robot info FILE.urdf [--massless lock|regularize|error] [--mimic lock|independent]
+// [--inertia-triangle warn|error]: a
 // quick check of a robot model (any valid URDF): DOF, total mass, the centre of mass at the zero
 // pose, the joints with their limits, the joints the loader locked (mimic joints, massless leaf
 // chains) or regularised, and the frames. Loader warnings go to stderr. A file the loader
@@ -141,12 +142,19 @@ void add_robot_command(CLI::App& app) {
                    "<mimic> joints: lock (at offset + multiplier x 0) or independent (a DOF)")
       ->check(CLI::IsMember({"lock", "independent"}))
       ->capture_default_str();
-  info->callback([path, massless, mimic] {
+  auto triangle = std::make_shared<std::string>("warn");
+  info->add_option("--inertia-triangle", *triangle,
+                   "Bodies whose principal moments break the triangle inequality: warn or error")
+      ->check(CLI::IsMember({"warn", "error"}))
+      ->capture_default_str();
+  info->callback([path, massless, mimic, triangle] {
     rbd::Model model;
     try {
       rbd::UrdfOptions options;
       options.massless_joints = rbd::parse_massless_joints(*massless);
       options.mimic_joints = rbd::parse_mimic_joints(*mimic);
+      options.inertia_triangle =
+          *triangle == "error" ? rbd::InertiaTriangle::kError : rbd::InertiaTriangle::kWarn;
       model = rbd::load_urdf_file(*path, options);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "moth robot info: %s\n", e.what());

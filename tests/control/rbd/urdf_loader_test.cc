@@ -182,15 +182,30 @@ TEST(RbdUrdfLoaderErrors, BadMassesAndInertiasNameTheLink) {
             HasSubstr("not positive semi-definite"), HasSubstr("-0.01")));
   EXPECT_THAT(load_error("bad_mass"), AllOf(HasSubstr("link 'lever' <inertial> <mass>"),
                                             HasSubstr("expected a value >= 0, got -2")));
-  EXPECT_THAT(load_error("bad_triangle"),
+}
+
+UrdfOptions strict_triangle() {
+  UrdfOptions options;
+  options.inertia_triangle = InertiaTriangle::kError;
+  return options;
+}
+
+// Principal moments that break the triangle inequality are physically impossible but keep M
+// positive definite: a warning by default (Romeo's right arm has them), an error on request.
+TEST(RbdUrdfLoaderErrors, TriangleInequalityWarnsOrRefuses) {
+  EXPECT_THAT(load_error("bad_triangle", strict_triangle()),
               AllOf(HasSubstr("bad_triangle.urdf:12:"), HasSubstr("link 'link1' <inertial>"),
                     HasSubstr("triangle inequality"), HasSubstr("0.05")));
+  const Model model = load_urdf_file(test_urdf("bad_triangle"));
+  ASSERT_EQ(model.warnings.size(), 1u);
+  EXPECT_THAT(model.warnings[0], AllOf(HasSubstr("link 'link1'"), HasSubstr("triangle inequality"),
+                                       HasSubstr("inertia_triangle: warn")));
 }
 
 // The checks run on the merged body: 'core' alone breaks the triangle inequality and, fixed to
 // 'shell' at the same centre of mass, so does the merged body (0.02, 0.02, 0.06 kg m^2).
 TEST(RbdUrdfLoaderErrors, MergedBodyInertiaIsChecked) {
-  EXPECT_THAT(load_error("bad_merged_triangle"),
+  EXPECT_THAT(load_error("bad_merged_triangle", strict_triangle()),
               AllOf(HasSubstr("bad_merged_triangle.urdf:14: link 'shell'"),
                     HasSubstr("links fixed to it ('shell', 'core')"),
                     HasSubstr("triangle inequality"), HasSubstr("0.06")));

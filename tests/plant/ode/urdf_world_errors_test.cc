@@ -40,9 +40,9 @@ TEST(UrdfWorldErrors, TheReadersErrorsPassThrough) {
   EXPECT_THAT(load_error(rbd_urdf("bad_floating.urdf")),
               AllOf(HasSubstr("bad_floating.urdf:5:"), HasSubstr("joint 'free_joint'"),
                     HasSubstr("'floating'")));
-  EXPECT_THAT(load_error(rbd_urdf("bad_triangle.urdf")),
-              AllOf(HasSubstr("bad_triangle.urdf:12: link 'link1' <inertial> <inertia>"),
-                    HasSubstr("triangle inequality"), HasSubstr("0.05")));
+  EXPECT_THAT(load_error(rbd_urdf("bad_inertia.urdf")),
+              AllOf(HasSubstr("bad_inertia.urdf:7: link 'lever' <inertial> <inertia>"),
+                    HasSubstr("not positive semi-definite"), HasSubstr("-0.01")));
   UrdfWorldOptions options;
   options.urdf.massless_joints = control::rbd::MasslessJoints::kError;
   EXPECT_THAT(
