@@ -1,7 +1,7 @@
 # hil: configuration mapping and scenarios; wires control, plant, drivers and publication.
 # Subsystems: moth_subsystem(hil <sub> DEPS ...), one line each. The catalog (every scenario
 # kind) comes last: it depends on all the builders.
-moth_subsystem(hil config DEPS yaml-cpp)
+moth_subsystem(hil config DEPS yaml-cpp moth_control moth_plant moth_rt_core)
 moth_subsystem(hil scenario DEPS moth_hil_config moth_rt_core)
 moth_subsystem(hil demo DEPS moth_hil_scenario)
 moth_subsystem(hil space DEPS moth_hil_config moth_hil_scenario moth_control moth_plant)

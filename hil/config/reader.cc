@@ -11,7 +11,8 @@ namespace moth::hil::config {
 
 struct Context {
   std::string file;
-  std::vector<std::string> errors;
+  // Shared with the documents this one includes (and the one that included it): one list.
+  std::shared_ptr<std::vector<std::string>> errors = std::make_shared<std::vector<std::string>>();
 };
 
 namespace {
@@ -26,8 +27,8 @@ std::string position(const Context& context, const YAML::Mark& mark) {
 
 void record(Context& context, const YAML::Mark& mark, const std::string& path,
             const std::string& message) {
-  context.errors.push_back(position(context, mark) + ": " + (path.empty() ? "(top level)" : path) +
-                           ": " + message);
+  context.errors->push_back(position(context, mark) + ": " + (path.empty() ? "(top level)" : path) +
+                            ": " + message);
 }
 
 // What a node looks like, for "got ..." in messages.
@@ -121,18 +122,34 @@ std::string Range::describe() const {
   const bool hi = std::isfinite(max);
   if (!lo && !hi) return "a number";
   if (lo && !hi && min == 0.0) return min_exclusive ? "a positive number" : "a non-negative number";
-  if (lo && !hi) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + format_number(min);
-  if (!lo && hi) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + format_number(max);
+  if (lo && !hi)
+    return std::string("a number ") + (min_exclusive ? "> " : ">= ") + format_number(min);
+  if (!lo && hi)
+    return std::string("a number ") + (max_exclusive ? "< " : "<= ") + format_number(max);
   return std::string("a number in ") + (min_exclusive ? "(" : "[") + format_number(min) + ", " +
          format_number(max) + (max_exclusive ? ")" : "]");
 }
 
 void Where::error(const std::string& message) const { record(*context, mark, path, message); }
+std::size_t Where::error_count() const { return context->errors->size(); }
 
 // ---- Map -------------------------------------------------------------------------------------
 
-Map::Map(std::shared_ptr<Context> context, YAML::Node node, std::string path)
-    : context_(std::move(context)), node_(std::move(node)), path_(std::move(path)) {}
+Map::Map(std::shared_ptr<Context> context, YAML::Node node, std::string path, bool present)
+    : context_(std::move(context)),
+      node_(std::move(node)),
+      path_(std::move(path)),
+      present_(present) {}
+
+void Map::record(const YAML::Node& at, const std::string& key, const std::string& message) const {
+  config::record(*context_, at.Mark(), key_path(key), message);
+}
+
+void Map::missing(const std::string& key, const std::string& expected) const {
+  if (present_) where().error("missing required key '" + key + "' (" + expected + ")");
+}
+
+std::size_t Map::error_count() const { return context_->errors->size(); }
 
 const std::string& Map::file() const { return context_->file; }
 
@@ -160,197 +177,228 @@ Where Map::where(const std::string& key) const {
   return Where{context_, node_.Mark(), key_path(key)};
 }
 
-double Map::number(const std::string& key, Range range) {
-  YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (" + range.describe() + ")");
-    return 0.0;
-  }
+namespace {
+
+bool absent(const YAML::Node& v) { return !v.IsDefined() || v.IsNull(); }
+
+std::string integer_expected(long min, long max) {
+  const bool unbounded =
+      min == std::numeric_limits<long>::min() && max == std::numeric_limits<long>::max();
+  return "an integer" + (unbounded
+                             ? std::string()
+                             : " in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+}
+
+std::string numbers_expected(std::size_t size, const Range& range) {
+  return (size > 0 ? "a list of " + std::to_string(size) + " numbers"
+                   : std::string("a list of numbers")) +
+         (std::isfinite(range.min) || std::isfinite(range.max) ? " (each " + range.describe() + ")"
+                                                               : std::string());
+}
+
+// The value of a number node, or nullopt after recording what is wrong with it.
+std::optional<double> to_number(Context& context, const YAML::Node& v, const std::string& path,
+                                const Range& range) {
   double x = 0.0;
   if (!parse_double(v, x)) {
-    record(*context_, v.Mark(), key_path(key), "expected " + range.describe() + ", got " + describe(v));
-    return 0.0;
+    record(context, v.Mark(), path, "expected " + range.describe() + ", got " + describe(v));
+    return std::nullopt;
   }
   if (!range.contains(x)) {
-    record(*context_, v.Mark(), key_path(key), "expected " + range.describe() + ", got " + v.Scalar());
+    record(context, v.Mark(), path, "expected " + range.describe() + ", got " + v.Scalar());
+    return std::nullopt;
   }
   return x;
+}
+
+std::optional<std::vector<double>> to_numbers(Context& context, const YAML::Node& v,
+                                              const std::string& path, std::size_t size,
+                                              const Range& range) {
+  const std::string expected = numbers_expected(size, range);
+  if (!v.IsSequence()) {
+    record(context, v.Mark(), path, "expected " + expected + ", got " + describe(v));
+    return std::nullopt;
+  }
+  if (size > 0 && v.size() != size) {
+    record(context, v.Mark(), path,
+           "expected " + expected + ", got " + std::to_string(v.size()) + " items");
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  bool ok = true;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::optional<double> x =
+        to_number(context, v[i], path + "[" + std::to_string(i) + "]", range);
+    ok = ok && x.has_value();
+    out.push_back(x.value_or(0.0));
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+}  // namespace
+
+double Map::number(const std::string& key, Range range) {
+  YAML::Node v = value(key);
+  if (absent(v)) {
+    missing(key, range.describe());
+    return 0.0;
+  }
+  return to_number(*context_, v, key_path(key), range).value_or(0.0);
 }
 
 double Map::number_or(const std::string& key, double fallback, Range range) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
-  return number(key, range);
+  if (absent(v)) return fallback;
+  return to_number(*context_, v, key_path(key), range).value_or(fallback);
 }
+
+namespace {
+std::optional<long> to_integer(Context& context, const YAML::Node& v, const std::string& path,
+                               long min, long max) {
+  long x = 0;
+  if (!parse_long(v, x)) {
+    record(context, v.Mark(), path,
+           "expected " + integer_expected(min, max) + ", got " + describe(v));
+    return std::nullopt;
+  }
+  if (x < min || x > max) {
+    record(context, v.Mark(), path,
+           "expected " + integer_expected(min, max) + ", got " + v.Scalar());
+    return std::nullopt;
+  }
+  return x;
+}
+}  // namespace
 
 long Map::integer(const std::string& key, long min, long max) {
   YAML::Node v = value(key);
-  const std::string expected =
-      "an integer" + (min == std::numeric_limits<long>::min() && max == std::numeric_limits<long>::max()
-                          ? std::string()
-                          : " in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (" + expected + ")");
+  if (absent(v)) {
+    missing(key, integer_expected(min, max));
     return 0;
   }
-  long x = 0;
-  if (!parse_long(v, x)) {
-    record(*context_, v.Mark(), key_path(key), "expected " + expected + ", got " + describe(v));
-    return 0;
-  }
-  if (x < min || x > max) {
-    record(*context_, v.Mark(), key_path(key), "expected " + expected + ", got " + v.Scalar());
-  }
-  return x;
+  return to_integer(*context_, v, key_path(key), min, max).value_or(0);
 }
 
 long Map::integer_or(const std::string& key, long fallback, long min, long max) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
-  return integer(key, min, max);
+  if (absent(v)) return fallback;
+  return to_integer(*context_, v, key_path(key), min, max).value_or(fallback);
 }
 
 std::string Map::string(const std::string& key) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (a string)");
+  if (absent(v)) {
+    missing(key, "a string");
     return {};
   }
-  if (!v.IsScalar()) {
-    record(*context_, v.Mark(), key_path(key), "expected a string, got " + describe(v));
-    return {};
-  }
-  return v.Scalar();
+  return string_or(key, {});
 }
 
 std::string Map::string_or(const std::string& key, const std::string& fallback) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
-  return string(key);
+  if (absent(v)) return fallback;
+  if (!v.IsScalar()) {
+    record(v, key, "expected a string, got " + describe(v));
+    return fallback;
+  }
+  return v.Scalar();
 }
 
 bool Map::boolean(const std::string& key) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (true or false)");
+  if (absent(v)) {
+    missing(key, "true or false");
     return false;
   }
-  bool b = false;
-  if (!parse_bool(v, b)) {
-    record(*context_, v.Mark(), key_path(key), "expected true or false, got " + describe(v));
-  }
-  return b;
+  return boolean_or(key, false);
 }
 
 bool Map::boolean_or(const std::string& key, bool fallback) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
-  return boolean(key);
+  if (absent(v)) return fallback;
+  bool b = false;
+  if (!parse_bool(v, b)) {
+    record(v, key, "expected true or false, got " + describe(v));
+    return fallback;
+  }
+  return b;
 }
 
 std::string Map::choice(const std::string& key, const std::vector<std::string>& allowed) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (one of " + join(allowed) + ")");
-    return allowed.empty() ? std::string() : allowed.front();
+  const std::string fallback = allowed.empty() ? std::string() : allowed.front();
+  if (absent(v)) {
+    missing(key, "one of " + join(allowed));
+    return fallback;
   }
-  if (!v.IsScalar() || std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end()) {
-    record(*context_, v.Mark(), key_path(key), "expected one of " + join(allowed) + ", got " + describe(v));
-    return allowed.empty() ? std::string() : allowed.front();
-  }
-  return v.Scalar();
+  return choice_or(key, fallback, allowed);
 }
 
 std::string Map::choice_or(const std::string& key, const std::string& fallback,
                            const std::vector<std::string>& allowed) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
-  return choice(key, allowed);
+  if (absent(v)) return fallback;
+  if (!v.IsScalar() || std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end()) {
+    record(v, key, "expected one of " + join(allowed) + ", got " + describe(v));
+    return fallback;
+  }
+  return v.Scalar();
 }
-
-namespace {
-std::vector<double> read_numbers(Context& context, const YAML::Node& v, const std::string& path,
-                                 std::size_t size, const Range& range) {
-  const std::string expected = (size > 0 ? "a list of " + std::to_string(size) + " numbers"
-                                         : std::string("a list of numbers")) +
-                               (std::isfinite(range.min) || std::isfinite(range.max)
-                                    ? " (each " + range.describe() + ")"
-                                    : std::string());
-  if (!v.IsSequence()) {
-    record(context, v.Mark(), path, "expected " + expected + ", got " + describe(v));
-    return std::vector<double>(size, 0.0);
-  }
-  if (size > 0 && v.size() != size) {
-    record(context, v.Mark(), path,
-           "expected " + expected + ", got " + std::to_string(v.size()) + " items");
-    return std::vector<double>(size, 0.0);
-  }
-  std::vector<double> out;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    double x = 0.0;
-    const std::string item = path + "[" + std::to_string(i) + "]";
-    if (!parse_double(v[i], x)) {
-      record(context, v[i].Mark(), item, "expected " + range.describe() + ", got " + describe(v[i]));
-    } else if (!range.contains(x)) {
-      record(context, v[i].Mark(), item, "expected " + range.describe() + ", got " + v[i].Scalar());
-    }
-    out.push_back(x);
-  }
-  return out;
-}
-}  // namespace
 
 std::vector<double> Map::numbers(const std::string& key, std::size_t size, Range range) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (a list of numbers)");
+  if (absent(v)) {
+    missing(key, numbers_expected(size, range));
     return std::vector<double>(size, 0.0);
   }
-  return read_numbers(*context_, v, key_path(key), size, range);
+  return numbers_or(key, std::vector<double>(size, 0.0), size, range);
 }
 
 std::vector<double> Map::numbers_or(const std::string& key, const std::vector<double>& fallback,
                                     std::size_t size, Range range) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
-  return numbers(key, size, range);
+  if (absent(v)) return fallback;
+  return to_numbers(*context_, v, key_path(key), size, range).value_or(fallback);
 }
 
 Map Map::map(const std::string& key) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (a mapping)");
-    return Map(context_, YAML::Node(YAML::NodeType::Map), key_path(key));
+  const YAML::Node empty(YAML::NodeType::Map);
+  if (absent(v)) {
+    missing(key, "a mapping");
+    return Map(context_, empty, key_path(key), false);
   }
   if (!v.IsMap()) {
-    record(*context_, v.Mark(), key_path(key), "expected a mapping, got " + describe(v));
-    return Map(context_, YAML::Node(YAML::NodeType::Map), key_path(key));
+    record(v, key, "expected a mapping, got " + describe(v));
+    return Map(context_, empty, key_path(key), false);
   }
   return Map(context_, v, key_path(key));
 }
 
 std::optional<Map> Map::map_if(const std::string& key) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
+  if (absent(v)) return std::nullopt;
   return map(key);
 }
 
 List Map::list(const std::string& key) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) {
-    where().error("missing required key '" + key + "' (a list)");
-    return List(context_, YAML::Node(YAML::NodeType::Sequence), key_path(key));
+  const YAML::Node empty(YAML::NodeType::Sequence);
+  if (absent(v)) {
+    missing(key, "a list");
+    return List(context_, empty, key_path(key), false);
   }
   if (!v.IsSequence()) {
-    record(*context_, v.Mark(), key_path(key), "expected a list, got " + describe(v));
-    return List(context_, YAML::Node(YAML::NodeType::Sequence), key_path(key));
+    record(v, key, "expected a list, got " + describe(v));
+    return List(context_, empty, key_path(key), false);
   }
   return List(context_, v, key_path(key));
 }
 
 std::optional<List> Map::list_if(const std::string& key) {
   YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
+  if (absent(v)) return std::nullopt;
   return list(key);
 }
 
@@ -364,14 +412,17 @@ void Map::done() {
     std::string message = "unknown key '" + key + "'";
     message += known.empty() ? std::string(" (this mapping takes no keys)")
                              : " (expected one of " + join(known) + ")";
-    record(*context_, it->first.Mark(), key_path(key), message);
+    record(it->first, key, message);
   }
 }
 
 // ---- List ------------------------------------------------------------------------------------
 
-List::List(std::shared_ptr<Context> context, YAML::Node node, std::string path)
-    : context_(std::move(context)), node_(std::move(node)), path_(std::move(path)) {}
+List::List(std::shared_ptr<Context> context, YAML::Node node, std::string path, bool present)
+    : context_(std::move(context)),
+      node_(std::move(node)),
+      path_(std::move(path)),
+      present_(present) {}
 
 std::size_t List::size() const { return node_.IsSequence() ? node_.size() : 0; }
 
@@ -386,37 +437,61 @@ Map List::map_at(std::size_t i) {
   YAML::Node v = node_[i];
   if (!v.IsMap()) {
     record(*context_, v.Mark(), path, "expected a mapping, got " + describe(v));
-    return Map(context_, YAML::Node(YAML::NodeType::Map), path);
+    return Map(context_, YAML::Node(YAML::NodeType::Map), path, false);
   }
   return Map(context_, v, path);
 }
 
 double List::number_at(std::size_t i, Range range) {
-  const std::string path = path_ + "[" + std::to_string(i) + "]";
-  YAML::Node v = node_[i];
-  double x = 0.0;
-  if (!parse_double(v, x)) {
-    record(*context_, v.Mark(), path, "expected " + range.describe() + ", got " + describe(v));
-    return 0.0;
-  }
-  if (!range.contains(x)) {
-    record(*context_, v.Mark(), path, "expected " + range.describe() + ", got " + v.Scalar());
-  }
-  return x;
+  return to_number(*context_, node_[i], path_ + "[" + std::to_string(i) + "]", range).value_or(0.0);
 }
 
 std::vector<double> List::numbers_at(std::size_t i, std::size_t size, Range range) {
-  return read_numbers(*context_, node_[i], path_ + "[" + std::to_string(i) + "]", size, range);
+  return to_numbers(*context_, node_[i], path_ + "[" + std::to_string(i) + "]", size, range)
+      .value_or(std::vector<double>(size, 0.0));
 }
 
 // ---- Document --------------------------------------------------------------------------------
 
+namespace {
+
+// yaml-cpp keeps every pair of a mapping but looks a key up by its first occurrence, so a
+// repeated key would be ignored without a word. Walks the whole tree, every mapping at every
+// depth, and records each repetition with the line of the first.
+void find_duplicate_keys(Context& context, const YAML::Node& node, const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      find_duplicate_keys(context, node[i], path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    if (it->first.IsScalar()) {
+      const auto first = std::find_if(seen.begin(), seen.end(),
+                                      [&](const auto& entry) { return entry.first == key; });
+      if (first != seen.end()) {
+        record(context, it->first.Mark(), key_path,
+               "duplicate key '" + key + "' (first given at line " +
+                   std::to_string(first->second.line + 1) + "; YAML keys must be unique)");
+      } else {
+        seen.emplace_back(key, it->first.Mark());
+      }
+    }
+    find_duplicate_keys(context, it->second, key_path);
+  }
+}
+
+}  // namespace
+
 Document::Document(std::shared_ptr<Context> context, YAML::Node node)
     : context_(std::move(context)), node_(std::move(node)) {}
 
-Document Document::parse(const std::string& text, const std::string& name) {
-  auto context = std::make_shared<Context>();
-  context->file = name;
+// Parses `text` into a document that records its errors in `context` (syntax errors throw).
+Document Document::parse_with(std::shared_ptr<Context> context, const std::string& text) {
   YAML::Node node;
   try {
     node = YAML::Load(text);
@@ -427,25 +502,61 @@ Document Document::parse(const std::string& text, const std::string& name) {
     throw ConfigError({position(*context, node.Mark()) +
                        ": (top level): expected a mapping of keys, got " + describe(node)});
   }
-  return Document(context, node);
+  find_duplicate_keys(*context, node, "");
+  return Document(std::move(context), node);
 }
 
-Document Document::load(const std::string& path) {
+Document Document::parse(const std::string& text, const std::string& name) {
+  auto context = std::make_shared<Context>();
+  context->file = name;
+  return parse_with(std::move(context), text);
+}
+
+namespace {
+// The file's text, or nullopt with why it cannot be read.
+std::optional<std::string> read_text(const std::string& path, std::string& why) {
   std::ifstream in(path);
   if (!in) {
-    throw ConfigError({path + ": cannot open the file (" +
-                       (std::filesystem::exists(path) ? "not readable" : "no such file") + ")"});
+    why = std::filesystem::exists(path) ? "not readable" : "no such file";
+    return std::nullopt;
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parse(buffer.str(), path);
+  return buffer.str();
+}
+}  // namespace
+
+Document Document::load(const std::string& path) {
+  std::string why;
+  const std::optional<std::string> text = read_text(path, why);
+  if (!text) throw ConfigError({path + ": cannot open the file (" + why + ")"});
+  return parse(*text, path);
+}
+
+std::optional<Document> Document::include(const std::string& written, const Where& at) const {
+  const std::string path = resolve(written);
+  std::string why;
+  const std::optional<std::string> text = read_text(path, why);
+  if (!text) {
+    at.error("cannot open '" + path + "' (" + why + ")");
+    return std::nullopt;
+  }
+  auto context = std::make_shared<Context>();
+  context->file = path;
+  context->errors = context_->errors;
+  try {
+    return parse_with(std::move(context), *text);
+  } catch (const ConfigError& e) {
+    for (const std::string& message : e.messages()) context_->errors->push_back(message);
+    return std::nullopt;
+  }
 }
 
 Map Document::root() { return Map(context_, node_, ""); }
-bool Document::has_errors() const { return !context_->errors.empty(); }
-const std::vector<std::string>& Document::errors() const { return context_->errors; }
+bool Document::has_errors() const { return !context_->errors->empty(); }
+const std::vector<std::string>& Document::errors() const { return *context_->errors; }
 void Document::throw_if_errors() const {
-  if (has_errors()) throw ConfigError(context_->errors);
+  if (has_errors()) throw ConfigError(*context_->errors);
 }
 const std::string& Document::file() const { return context_->file; }
 

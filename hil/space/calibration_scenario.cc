@@ -18,8 +18,9 @@
 #include <vector>
 
 #include "control/dtc/delay_identification.h"
+#include "hil/config/table_delay_file.h"
+#include "hil/config/tables_reader.h"
 #include "hil/space/rig_tasks.h"
-#include "hil/space/space_config.h"
 #include "hil/space/space_scenarios.h"
 
 namespace moth::hil {
@@ -36,6 +37,7 @@ struct CalibrationModel {
   double settle_s{1.0};
   double noise_m{1e-6};
   unsigned seed{1};
+  double max_delay_ms{60.0};  // transport delays scanned: 0 .. max_delay_ms
   control::DelayFitOptions fit;
   std::string write_delay_to;  // resolved; empty: do not write
   std::string scenario_file;
@@ -146,13 +148,13 @@ class CalibrationRecorderTask final : public rt::Task {
       metrics.set(p + "transport_samples", fits[i].transport_samples);
     }
     if (ok[0] && ok[1] && !model_.write_delay_to.empty()) {
-      TableDelayRecord record;
+      config::TableDelayRecord record;
       record.xy_delay_s = fits[0].delay_s;
       record.hexa_delay_s = fits[1].delay_s;
       record.identified_by = model_.scenario_file;
       record.xy_fit_percent = fits[0].fit_percent;
       record.hexa_fit_percent = fits[1].fit_percent;
-      write_table_delay_file(model_.write_delay_to, record);
+      config::write_table_delay_file(model_.write_delay_to, record);
     }
   }
 
@@ -176,37 +178,41 @@ void build_table_calibration_scenario(config::Map& root, const config::Document&
   using config::Range;
   auto model = std::make_shared<CalibrationModel>();
   model->scenario_file = doc.file();
+  const std::size_t errors_before = root.error_count();
   config::Map tables = root.map("tables");
-  model->tables = read_tables(tables, doc);
+  model->tables = config::read_tables(tables, doc);
   tables.done();
   if (auto e = root.map_if("excitation")) {
+    const std::size_t before = e->error_count();
     model->amplitude_m = e->number_or("amplitude_m", model->amplitude_m, Range::closed(1e-6, 0.05));
     model->f_start_hz = e->number_or("f_start_hz", model->f_start_hz, Range::positive());
     model->f_end_hz = e->number_or("f_end_hz", model->f_end_hz, Range::positive());
     model->sweep_s = e->number_or("sweep_s", model->sweep_s, Range::closed(1.0, 600.0));
     model->settle_s = e->number_or("settle_s", model->settle_s, Range::closed(0.1, 60.0));
-    if (model->f_end_hz <= model->f_start_hz) {
+    if (e->error_count() == before && model->f_end_hz <= model->f_start_hz) {
       e->where("f_end_hz").error("expected f_end_hz > f_start_hz");
     }
     e->done();
   }
   model->noise_m = root.number_or("measurement_noise_m", model->noise_m, Range::closed(0.0, 1e-3));
-  model->seed = static_cast<unsigned>(root.integer_or("seed", 1, 0, 0xffffffffL));
+  model->seed = static_cast<unsigned>(root.integer_or("seed", model->seed, 0, 0xffffffffL));
   if (auto f = root.map_if("fit")) {
-    const double max_delay_ms = f->number_or("max_delay_ms", 60.0, Range::closed(0.0, 500.0));
-    model->fit.max_delay_samples =
-        static_cast<int>(std::ceil(max_delay_ms * 1e-3 * 1e9 / out.executive.period_ns));
+    model->max_delay_ms =
+        f->number_or("max_delay_ms", model->max_delay_ms, Range::closed(0.0, 500.0));
     model->fit.denominator_order =
         static_cast<int>(f->integer_or("denominator_order", model->fit.denominator_order, 0, 4));
     model->fit.numerator_taps =
         static_cast<int>(f->integer_or("numerator_taps", model->fit.numerator_taps, 1, 6));
     f->done();
-  } else {
-    model->fit.max_delay_samples =
-        static_cast<int>(std::ceil(0.06 * 1e9 / out.executive.period_ns));
   }
-  if (root.has("write_delay_to"))
-    model->write_delay_to = doc.resolve(root.string("write_delay_to"));
+  model->fit.max_delay_samples = static_cast<int>(
+      std::ceil(model->max_delay_ms * 1e-3 * 1e9 / static_cast<double>(out.executive.period_ns)));
+  if (root.has("write_delay_to")) {
+    const std::string written = root.string("write_delay_to");
+    if (!written.empty()) model->write_delay_to = doc.resolve(written);
+  }
+  // The cross-field checks below need every input read without an error (no cascade).
+  if (root.error_count() != errors_before) return;
 
   const double needed_s = 3 * model->settle_s + 2 * model->sweep_s;
   if (out.executive.duration_s < needed_s) {
@@ -223,6 +229,7 @@ void build_table_calibration_scenario(config::Map& root, const config::Document&
         .error("peak chirp speed ~" + std::to_string(peak_speed) +
                " m/s exceeds a table speed limit; lower amplitude_m or f_end_hz");
   }
+  if (doc.has_errors()) return;
 
   auto bus = std::make_shared<TableBus>();
   auto tables_task = std::make_unique<TableServoTask>(model->tables, *bus, plant::Pose6::Zero());

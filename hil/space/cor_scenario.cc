@@ -18,8 +18,10 @@
 #include <string>
 
 #include "control/payload/pose6.h"
+#include "hil/config/compensation_reader.h"
+#include "hil/config/payload_reader.h"
+#include "hil/config/tables_reader.h"
 #include "hil/space/rig_tasks.h"
-#include "hil/space/space_config.h"
 #include "hil/space/space_scenarios.h"
 
 namespace moth::hil {
@@ -169,13 +171,13 @@ void build_cor_collision_scenario(config::Map& root, const config::Document& doc
   using config::Range;
   auto model = std::make_shared<CorModel>();
   config::Map payload = root.map("payload");
-  model->payload = read_payload(payload, doc);
+  model->payload = config::read_payload(payload, doc);
   payload.done();
   config::Map tables = root.map("tables");
-  model->tables = read_tables(tables, doc);
+  model->tables = config::read_tables(tables, doc);
   tables.done();
   config::Map compensation = root.map("compensation");
-  model->compensation = read_compensation(compensation, doc);
+  model->compensation = config::read_compensation(compensation, doc);
   compensation.done();
 
   config::Map contact = root.map("contact");
@@ -183,8 +185,11 @@ void build_cor_collision_scenario(config::Map& root, const config::Document& doc
   model->axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
   const bool has_f = contact.has("natural_frequency_hz");
   const bool has_k = contact.has("stiffness_N_per_m");
-  if (has_f == has_k) {
-    contact.where().error("give exactly one of natural_frequency_hz or stiffness_N_per_m");
+  if (has_f && has_k) {
+    contact.where("stiffness_N_per_m")
+        .error("give natural_frequency_hz or stiffness_N_per_m, not both");
+  } else if (!has_f && !has_k) {
+    contact.missing("natural_frequency_hz", "or stiffness_N_per_m: the contact's stiffness");
   }
   if (has_f) {
     const double f = contact.number("natural_frequency_hz", Range::closed(0.01, 100.0));
@@ -195,6 +200,7 @@ void build_cor_collision_scenario(config::Map& root, const config::Document& doc
   contact.done();
   model->throw_speed_mps =
       root.number_or("throw_speed_mps", model->throw_speed_mps, Range::closed(1e-4, 1.0));
+  if (doc.has_errors()) return;  // the models may be half-read; load_scenario reports it all
 
   auto payload_bus = std::make_shared<PayloadBus>();
   auto table_bus = std::make_shared<TableBus>();

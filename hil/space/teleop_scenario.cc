@@ -1,12 +1,14 @@
 // kind: space_hil — the thesis' §2.4-2.5 teleoperation HIL experiments, end to end in-process.
 #include <memory>
-#include <stdexcept>
 #include <string>
 
-#include "control/delay/delay_line.h"
 #include "control/teleop/earth_side.h"
+#include "hil/config/compensation_reader.h"
+#include "hil/config/payload_reader.h"
+#include "hil/config/slave_rig_reader.h"
+#include "hil/config/tables_reader.h"
+#include "hil/config/teleop_reader.h"
 #include "hil/space/rig_tasks.h"
-#include "hil/space/space_config.h"
 #include "hil/space/space_scenarios.h"
 #include "hil/space/teleop_config.h"
 #include "hil/space/teleop_tasks.h"
@@ -19,7 +21,7 @@ struct SpaceHilModels {
   control::PayloadModel payload;
   control::EarthSideModel earth;
   control::OperatorScriptModel script;
-  TeleopConfig teleop;
+  config::TeleopConfig teleop;
   control::DelayCompensationModel compensation;
   plant::TableServoModel tables;
   plant::SlaveRigModel rig;
@@ -35,46 +37,38 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
   auto m = std::make_shared<SpaceHilModels>();
   {
     config::Map payload = root.map("payload");
-    m->payload = read_payload(payload, doc);
+    m->payload = config::read_payload(payload, doc);
     payload.done();
   }
   // The earth-side prediction model of the payload (eq. 2.8): by default the same mass and
   // inertia (the thesis' "m and I are known"); virtual_payload gives it a modelling error.
   control::PayloadModel virtual_payload = m->payload;
   if (auto v = root.map_if("virtual_payload")) {
-    virtual_payload = read_payload(*v, doc);
+    virtual_payload = config::read_payload(*v, doc);
     v->done();
   }
   if (auto t = root.map_if("tables")) {
-    m->tables = read_tables(*t, doc);
+    m->tables = config::read_tables(*t, doc);
     t->done();
   }
   {
     config::Map c = root.map("compensation");
-    m->compensation = read_compensation(c, doc);
+    m->compensation = config::read_compensation(c, doc);
     c.done();
   }
   {
     config::Map t = root.map("teleop");
-    m->teleop = read_teleop(t, doc);
-    if (m->teleop.delay_s >= 0.0) {  // a negative one is reported by the reader already
-      try {
-        const double period_s = static_cast<double>(out.executive.period_ns) * 1e-9;
-        (void)control::delay_samples(m->teleop.delay_s, period_s, "delay_s");
-      } catch (const std::invalid_argument& e) {
-        const std::string what = e.what();
-        t.where("delay_s").error(what.substr(what.find(": ") + 2));  // the path is prefixed
-      }
-    }
+    const double period_s = static_cast<double>(out.executive.period_ns) * 1e-9;
+    m->teleop = config::read_teleop(t, doc, period_s);
     t.done();
   }
   {
     config::Map o = root.map("operator");
-    m->script = read_operator(o);
+    m->script = config::read_operator(o);
     o.done();
   }
   if (auto r = root.map_if("slave_rig")) {
-    m->rig = read_slave_rig(*r, doc);
+    m->rig = config::read_slave_rig(*r, doc);
     r->done();
   }
   if (auto x = root.map_if("metrics")) {

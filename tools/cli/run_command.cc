@@ -56,15 +56,16 @@ int run(const RunArgs& args) {
   options.show_progress = !args.quiet;
   options.stop_flag = &g_stop_requested;
 
-  struct sigaction action{};
+  struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 
   const rt::ClockKind clock = options.clock.value_or(scenario.executive.clock);
-  std::fprintf(stderr, "moth run: %s (%s, %s clock, %.3f s at %.0f Hz) -> %s\n", scenario.name.c_str(),
-               scenario.kind.c_str(), clock == rt::ClockKind::kStepped ? "stepped" : "realtime",
+  std::fprintf(stderr, "moth run: %s (%s, %s clock, %.3f s at %.0f Hz) -> %s\n",
+               scenario.name.c_str(), scenario.kind.c_str(),
+               clock == rt::ClockKind::kStepped ? "stepped" : "realtime",
                options.duration_s.value_or(scenario.executive.duration_s),
                1e9 / static_cast<double>(scenario.executive.period_ns), options.out_dir.c_str());
 
@@ -78,7 +79,8 @@ int run(const RunArgs& args) {
   const rt::RunResult& r = outcome.result;
   for (const auto& step : r.rt_setup.steps) {
     if (!step.ok && !step.skipped) {
-      std::fprintf(stderr, "warning: RT set-up step %s failed: %s\n", step.step.c_str(), step.detail.c_str());
+      std::fprintf(stderr, "warning: RT set-up step %s failed: %s\n", step.step.c_str(),
+                   step.detail.c_str());
     }
   }
   std::printf("scenario   %s\n", scenario.name.c_str());
@@ -90,23 +92,28 @@ int run(const RunArgs& args) {
               r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
   if (clock == rt::ClockKind::kRealtime) {
     const auto& w = outcome.wakeup_latency;
-    std::printf("latency    p50 %.1f us  p99 %.1f us  p99.9 %.1f us  max %.1f us  overruns %llu  missed %llu\n",
-                w.p50_ns * 1e-3, w.p99_ns * 1e-3, w.p999_ns * 1e-3, w.max_ns * 1e-3,
-                static_cast<unsigned long long>(outcome.overruns),
-                static_cast<unsigned long long>(outcome.missed_slots));
+    std::printf(
+        "latency    p50 %.1f us  p99 %.1f us  p99.9 %.1f us  max %.1f us  overruns %llu  missed "
+        "%llu\n",
+        w.p50_ns * 1e-3, w.p99_ns * 1e-3, w.p999_ns * 1e-3, w.max_ns * 1e-3,
+        static_cast<unsigned long long>(outcome.overruns),
+        static_cast<unsigned long long>(outcome.missed_slots));
   }
   const auto& c = outcome.compute_time;
-  std::printf("compute    p50 %.1f us  p99 %.1f us  max %.1f us\n", c.p50_ns * 1e-3, c.p99_ns * 1e-3,
-              c.max_ns * 1e-3);
+  std::printf("compute    p50 %.1f us  p99 %.1f us  max %.1f us\n", c.p50_ns * 1e-3,
+              c.p99_ns * 1e-3, c.max_ns * 1e-3);
   std::printf("log        %llu rows, %llu lost; RT allocations %llu%s\n",
-              static_cast<unsigned long long>(r.rows_logged), static_cast<unsigned long long>(r.rows_lost),
+              static_cast<unsigned long long>(r.rows_logged),
+              static_cast<unsigned long long>(r.rows_lost),
               static_cast<unsigned long long>(r.rt_allocations),
               r.allocation_guard_active ? "" : " (allocation guard not linked)");
   if (!outcome.metrics.entries().empty()) {
     std::printf("metrics\n");
-    for (const auto& [key, value] : outcome.metrics.entries()) std::printf("  %-28s %.6g\n", key.c_str(), value);
+    for (const auto& [key, value] : outcome.metrics.entries())
+      std::printf("  %-28s %.6g\n", key.c_str(), value);
   }
-  std::printf("wrote      %s/summary.json, %s/log.csv\n", options.out_dir.c_str(), options.out_dir.c_str());
+  std::printf("wrote      %s/summary.json, %s/log.csv\n", options.out_dir.c_str(),
+              options.out_dir.c_str());
   if (r.state == rt::State::kFault) return 1;
   if (r.rows_lost > 0 || r.rt_allocations > 0) return 1;  // nothing may be lost or allocated
   return 0;
@@ -117,13 +124,18 @@ int run(const RunArgs& args) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run a scenario (e.g. config/scenarios/hils2.yaml)");
-  cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--clock", args->clock, "stepped: one period per cycle, no sleep; realtime: 1 kHz wall clock")
+  // No CLI::ExistingFile check: load_scenario reports a missing file like every other bad input
+  // (file: cannot open the file (no such file)), with status 2.
+  cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--clock", args->clock,
+                  "stepped: one period per cycle, no sleep; realtime: 1 kHz wall clock")
       ->check(CLI::IsMember({"stepped", "realtime"}));
   cmd->add_option("--duration", args->duration_s, "Run length in seconds (overrides the file)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--out", args->out_dir, "Output folder for summary.json and log.csv (default: runs/NAME-TIME)");
-  cmd->add_flag("--require-rt", args->require_rt, "A failed RT set-up step is an error, not a warning");
+  cmd->add_option("--out", args->out_dir,
+                  "Output folder for summary.json and log.csv (default: runs/NAME-TIME)");
+  cmd->add_flag("--require-rt", args->require_rt,
+                "A failed RT set-up step is an error, not a warning");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
   cmd->callback([args] {
     const int code = run(*args);

@@ -6,12 +6,15 @@
 #include <vector>
 
 #include "hil/catalog/catalog.h"
+#include "hil/config/table_delay_file.h"
 #include "hil/scenario/run_stepped.h"
-#include "hil/space/space_config.h"
 #include "space_test_util.h"
 
 namespace moth::hil {
 namespace {
+
+using config::read_table_delay_file;
+using config::TableDelayRecord;
 
 using space_test::kConfig;
 

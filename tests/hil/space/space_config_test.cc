@@ -1,12 +1,14 @@
 // The space rig's configuration: payload files, tables, compensation, errors that help.
-#include "hil/space/space_config.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "hil/catalog/catalog.h"
+#include "hil/config/compensation_reader.h"
+#include "hil/config/payload_reader.h"
+#include "hil/config/table_delay_file.h"
+#include "hil/config/tables_reader.h"
 #include "space_test_util.h"
 
 namespace moth::hil {
@@ -19,7 +21,7 @@ control::PayloadModel payload_from(const std::string& text) {
   config::Document doc = config::Document::load(path);
   config::Map root = doc.root();
   config::Map map = root.map("payload");
-  const control::PayloadModel model = read_payload(map, doc);
+  const control::PayloadModel model = config::read_payload(map, doc);
   map.done();
   root.done();
   doc.throw_if_errors();
@@ -110,17 +112,17 @@ TEST(SpaceConfig, PredictWithoutADelayIsReported) {
 
 TEST(SpaceConfig, CompensationReadsTheCalibrationFile) {
   const std::string delay_file = space_test::temp_dir() + "/delay-for-config-test.yaml";
-  TableDelayRecord record;
+  config::TableDelayRecord record;
   record.xy_delay_s = 0.0123;
   record.hexa_delay_s = 0.0031;
   record.identified_by = "test";
-  write_table_delay_file(delay_file, record);
+  config::write_table_delay_file(delay_file, record);
   const std::string path = space_test::write_temp(
       "comp.yaml", "compensation: {mode: predict, delay_from: " + delay_file + "}\n");
   config::Document doc = config::Document::load(path);
   config::Map root = doc.root();
   config::Map map = root.map("compensation");
-  const control::DelayCompensationModel m = read_compensation(map, doc);
+  const control::DelayCompensationModel m = config::read_compensation(map, doc);
   map.done();
   root.done();
   doc.throw_if_errors();
@@ -135,7 +137,7 @@ TEST(SpaceConfig, ShippedTablesFile) {
   config::Document doc = config::Document::load(path);
   config::Map root = doc.root();
   config::Map map = root.map("tables");
-  const plant::TableServoModel m = read_tables(map, doc);
+  const plant::TableServoModel m = config::read_tables(map, doc);
   map.done();
   root.done();
   doc.throw_if_errors();

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hil/config/reader.h"
-#include "hil/space/teleop_config.h"
+#include "hil/config/teleop_reader.h"
 #include "teleop_test_util.h"
 
 namespace moth::hil {
@@ -39,7 +39,7 @@ TEST(SpaceHilConfig, TheGainsFileIsTable2_2WithKvAsTheCouplingGain) {
       "wrapper.yaml");
   config::Map w = wrapper.root();
   config::Map t = w.map("teleop");
-  const TeleopConfig c = read_teleop(t, wrapper);
+  const config::TeleopConfig c = config::read_teleop(t, wrapper, 0.001);
   t.done();
   w.done();
   ASSERT_FALSE(wrapper.has_errors()) << wrapper.errors().front();
@@ -63,7 +63,7 @@ TEST(SpaceHilConfig, ANegativeDelayIsAClearError) {
       scenario_copy("hils2.yaml", "negative-delay.yaml", {{"delay_s: 5.0", "delay_s: -5.0"}});
   EXPECT_THAT(load_error(path),
               AllOf(HasSubstr("negative-delay.yaml:"), HasSubstr("teleop.delay_s"),
-                    HasSubstr("expected a non-negative number"), HasSubstr("-5")));
+                    HasSubstr("expected a number in [0, 120]"), HasSubstr("-5")));
 }
 
 TEST(SpaceHilConfig, ADelayThatIsNotWholePeriodsIsAClearError) {

@@ -51,7 +51,8 @@ TEST(MothCli, VersionAndHelp) {
   EXPECT_THAT(v.output, HasSubstr("moth "));
   const Result h = run("--help");
   EXPECT_EQ(h.exit_code, 0);
-  for (const char* cmd : {"run", "check-config", "bench", "qp", "robot"}) EXPECT_THAT(h.output, HasSubstr(cmd));
+  for (const char* cmd : {"run", "check-config", "bench", "qp", "robot"})
+    EXPECT_THAT(h.output, HasSubstr(cmd));
 }
 
 TEST(MothCli, RunWritesSummaryAndLogAndExitsZero) {
@@ -80,11 +81,13 @@ TEST(MothCli, FaultExitsNonZeroAfterSafeStop) {
 
 TEST(MothCli, CheckConfigReportsEveryErrorWithPosition) {
   const std::string dir = temp_dir("check");
-  std::ofstream(dir + "/bad.yaml") << "kind: demo\nduration_s: -1\nplant:\n  mass_kg: heavy\n  mas: 1\n";
+  std::ofstream(dir + "/bad.yaml")
+      << "kind: demo\nduration_s: -1\nplant:\n  mass_kg: heavy\n  mas: 1\n";
   const Result r = run("check-config " + dir + "/bad.yaml");
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);  // bad input, as `moth run`
   EXPECT_THAT(r.output, HasSubstr("bad.yaml:2:13: duration_s: expected a positive number, got -1"));
-  EXPECT_THAT(r.output, HasSubstr("bad.yaml:4:12: plant.mass_kg: expected a positive number, got 'heavy'"));
+  EXPECT_THAT(r.output,
+              HasSubstr("bad.yaml:4:12: plant.mass_kg: expected a positive number, got 'heavy'"));
   EXPECT_THAT(r.output, HasSubstr("bad.yaml:5:3: plant.mas: unknown key 'mas'"));
   const Result ok = run("check-config " + kDemo);
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
