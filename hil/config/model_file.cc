@@ -70,7 +70,8 @@ FileKind detect_file_kind(const std::string& path) {
   if (looks_like_urdf(path)) return FileKind::kRobot;
   Document doc = Document::load(path);
   Map root = doc.root();
-  if (root.has("kind")) return FileKind::kScenario;
+  // A scenario that lacks its kind is still a scenario: load_scenario says what is missing.
+  if (has_any(root, {"kind", "duration_s", "executive"})) return FileKind::kScenario;
   if (has_any(root, {"mass_kg", "inertia_kgm2"})) return FileKind::kPayload;
   if (has_any(root, {"xy_table", "hexa_table"})) return FileKind::kTables;
   if (has_any(root, {"slave_arm", "grip", "ft_sensor"})) return FileKind::kSlaveRig;

@@ -7,7 +7,7 @@
 //   teleop gains config/teleop/*.yaml     force_scale, damping, ...    (teleop_reader.h)
 //   table delay  config/rig/table-delay.yaml xy_delay_s, hexa_delay_s  (table_delay_file.h)
 //   robot        *.urdf                   (control/rbd's URDF loader; checked by the caller)
-//   scenario     any file with `kind:`    (hil/catalog's load_scenario; checked by the caller)
+//   scenario     kind:, duration_s, executive (hil/catalog's load_scenario; checked by the caller)
 // The kind comes from the contents (a `kind:` key, else the model's own keys), then the folder
 // (payloads/, teleop/, robots/, scenarios/) when the keys say nothing.
 #include <string>

@@ -10,7 +10,9 @@
 //               log_every_n_cycles: 1, safe_stop_timeout_s: 2,
 //               rt: {lock_memory: true, priority: 80, cpu: -1, stack_prefault_kB: 512,
 //                    heap_reserve_MB: 64}}
-// Every other top-level key belongs to the kind's builder.
+// (hil/config/executive_reader.h; every executive key is optional, its default is the one of
+// rt::ExecutiveConfig.) Every other top-level key belongs to the kind's builder, which reads
+// the models with hil/config's readers (payload_reader.h, tables_reader.h, ...).
 #include <memory>
 #include <string>
 #include <vector>

@@ -215,7 +215,8 @@ void build_table_calibration_scenario(config::Map& root, const config::Document&
   if (root.error_count() != errors_before) return;
 
   const double needed_s = 3 * model->settle_s + 2 * model->sweep_s;
-  if (out.executive.duration_s < needed_s) {
+  // duration_s is 0 when the common keys rejected it (reported there, once).
+  if (out.executive.duration_s > 0.0 && out.executive.duration_s < needed_s) {
     root.where("duration_s")
         .error("expected at least " + std::to_string(needed_s) +
                " s (3 settles + 2 sweeps of the excitation)");

@@ -1,4 +1,5 @@
 // The space rig's configuration: payload files, tables, compensation, errors that help.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,9 +16,14 @@ namespace moth::hil {
 namespace {
 
 using space_test::kConfig;
+using ::testing::ElementsAre;
+using ::testing::EndsWith;
+using ::testing::HasSubstr;
 
 control::PayloadModel payload_from(const std::string& text) {
-  const std::string path = space_test::write_temp("payload-holder.yaml", text);
+  // One file per test: ctest runs the tests of this program in parallel processes.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string path = space_test::write_temp("payload-holder-" + test + ".yaml", text);
   config::Document doc = config::Document::load(path);
   config::Map root = doc.root();
   config::Map map = root.map("payload");
@@ -63,7 +69,9 @@ TEST(SpaceConfig, ThesisPayloadFiles) {
 
 TEST(SpaceConfig, BadPayloadsAreReportedWithFileLineAndKey) {
   std::string e = error_of("payload:\n  mass_kg: -4500\n  inertia_kgm2: [1, 1, 1]\n");
-  EXPECT_NE(e.find("payload-holder.yaml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("payload-holder-BadPayloadsAreReportedWithFileLineAndKey.yaml:2:"),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("payload.mass_kg: expected a positive number, got -4500"), std::string::npos)
       << e;
   e = error_of("payload:\n  mass_kg: 500\n  inertia_kgm2: [1, -2, 1]\n");
@@ -145,6 +153,62 @@ TEST(SpaceConfig, ShippedTablesFile) {
   EXPECT_NEAR(plant::effective_delay_s(m.xy_response), 0.00757042, 1e-8);
   EXPECT_NEAR(plant::effective_delay_s(m.hexa_response), 0.003, 1e-15);
   EXPECT_EQ(m.hexa_max(3), 0.26);
+}
+
+std::vector<std::string> scenario_errors(const std::string& name, const std::string& text) {
+  try {
+    (void)load_scenario(space_test::write_temp(name, text));
+  } catch (const config::ConfigError& e) {
+    return e.messages();
+  }
+  return {};
+}
+
+// Was two: the key's range, then the servo model's validation of the same value.
+TEST(SpaceConfig, ANegativeTableDelayIsOneError) {
+  const auto errors = scenario_errors(
+      "neg-delay-count.yaml", kCorHead +
+                                  "tables: {xy_table: {response: {transport_delay_s: -0.001}}}\n"
+                                  "compensation: {mode: \"off\"}\n");
+  EXPECT_THAT(errors, ElementsAre(EndsWith(
+                          "/neg-delay-count.yaml:5:51: tables.xy_table.response.transport_delay_s: "
+                          "expected a number in [0, 1], got -0.001")));
+}
+
+TEST(SpaceConfig, ABadPayloadInACorScenarioIsOneError) {
+  const auto errors = scenario_errors(
+      "cor-mass.yaml",
+      "kind: cor_collision\nduration_s: 1\npayload: {mass_kg: 0, inertia_kgm2: [4, 4, 4]}\n"
+      "contact: {axis: x, natural_frequency_hz: 3}\ntables: {}\n"
+      "compensation: {mode: \"off\"}\n");
+  EXPECT_THAT(errors,
+              ElementsAre(EndsWith(
+                  "/cor-mass.yaml:3:20: payload.mass_kg: expected a positive number, got 0")));
+}
+
+TEST(SpaceConfig, TheContactStiffnessGivenTwiceIsOneError) {
+  const auto errors = scenario_errors(
+      "cor-both.yaml",
+      "kind: cor_collision\nduration_s: 1\npayload: {mass_kg: 300, inertia_kgm2: [4, 4, 4]}\n"
+      "contact: {axis: x, natural_frequency_hz: 3, stiffness_N_per_m: 1000}\ntables: {}\n"
+      "compensation: {mode: \"off\"}\n");
+  EXPECT_THAT(errors, ElementsAre(EndsWith("/cor-both.yaml:4:64: contact.stiffness_N_per_m: give "
+                                           "natural_frequency_hz or stiffness_N_per_m, not both")));
+}
+
+// A bad duration is not also "expected at least 43 s" (the check against the excitation).
+TEST(SpaceConfig, ABadCalibrationDurationIsOneError) {
+  const auto errors = scenario_errors(
+      "calib-duration.yaml", "kind: table_calibration\nduration_s: -43\ntables: {file: " + kConfig +
+                                 "/rig/tables.yaml}\n");
+  EXPECT_THAT(errors, ElementsAre(EndsWith(
+                          "/calib-duration.yaml:2:13: duration_s: expected a positive number, "
+                          "got -43")));
+  const auto short_run = scenario_errors(
+      "calib-short.yaml",
+      "kind: table_calibration\nduration_s: 10\ntables: {file: " + kConfig + "/rig/tables.yaml}\n");
+  ASSERT_EQ(short_run.size(), 1u);
+  EXPECT_THAT(short_run[0], HasSubstr("/calib-short.yaml:2:13: duration_s: expected at least 43"));
 }
 
 }  // namespace

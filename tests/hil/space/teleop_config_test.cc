@@ -11,7 +11,10 @@ namespace {
 
 using teleop_test::scenario_copy;
 using ::testing::AllOf;
+using ::testing::ElementsAre;
+using ::testing::EndsWith;
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 
 std::string load_error(const std::string& path) {
   try {
@@ -104,6 +107,108 @@ TEST(SpaceHilConfig, ANonPositivePayloadMassIsAClearError) {
                       "payload: {file: " + teleop_test::kConfig +
                           "/payloads/payload-4500kg.yaml, mass_kg: -4500}"}});
   EXPECT_THAT(load_error(path), AllOf(HasSubstr("payload.mass_kg"), HasSubstr("positive")));
+}
+
+// Every error of loading `path` (none: empty).
+std::vector<std::string> load_errors(const std::string& path) {
+  try {
+    (void)load_scenario(path);
+  } catch (const config::ConfigError& e) {
+    return e.messages();
+  }
+  return {};
+}
+
+const std::string kPayloadKey =
+    "payload: {file: " + teleop_test::kConfig + "/payloads/payload-4500kg.yaml}";
+
+TEST(SpaceHilConfig, AZeroPeriodIsOneErrorThatDoesNotBlameTheDelay) {
+  const std::string path =
+      scenario_copy("hils2.yaml", "zero-period.yaml", {{"period_s: 0.001", "period_s: 0"}});
+  EXPECT_THAT(load_errors(path),
+              ElementsAre(EndsWith(
+                  "/zero-period.yaml:15:13: executive.period_s: expected a number in [1e-05, 1], "
+                  "got 0")));
+}
+
+// The case: yaml-cpp ran the first value (40 s) and check-config said ok.
+TEST(SpaceHilConfig, ADuplicateDurationIsOneErrorNamingBothLines) {
+  const std::string path =
+      scenario_copy("hils2.yaml", "dup-duration.yaml",
+                    {{"duration_s: 40\n", "duration_s: 40\nduration_s: 0.5\n"}});
+  EXPECT_THAT(load_errors(path),
+              ElementsAre(EndsWith(
+                  "/dup-duration.yaml:14:1: duration_s: duplicate key 'duration_s' (first given at "
+                  "line 13; YAML keys must be unique)")));
+}
+
+TEST(SpaceHilConfig, AnInvalidMassIsOneErrorNotAlsoAMissingKey) {
+  for (const char* mass : {"-4500", "0", ".nan", "heavy"}) {
+    SCOPED_TRACE(mass);
+    const std::string path =
+        scenario_copy("hils2.yaml", "mass.yaml",
+                      {{kPayloadKey, "payload: {mass_kg: " + std::string(mass) +
+                                         ", inertia_kgm2: [67.22, 68.42, 68.46]}"}});
+    const std::string got = std::string(mass) == ".nan" || std::string(mass) == "heavy"
+                                ? "'" + std::string(mass) + "'"
+                                : std::string(mass);
+    EXPECT_THAT(load_errors(path),
+                ElementsAre(EndsWith(
+                    "/mass.yaml:17:20: payload.mass_kg: expected a positive number, got " + got)));
+  }
+}
+
+TEST(SpaceHilConfig, AMissingReferencedFileIsOneErrorAtTheKeyThatNamesIt) {
+  std::string path = scenario_copy("hils2.yaml", "missing-payload.yaml",
+                                   {{"payload-4500kg.yaml", "payload-nonexistent.yaml"}});
+  std::vector<std::string> errors = load_errors(path);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_THAT(errors[0],
+              MatchesRegex(".*/missing-payload\\.yaml:17:17: payload\\.file: cannot open "
+                           "'.*/payloads/payload-nonexistent\\.yaml' \\(no such file\\)"));
+  path = scenario_copy("hils2.yaml", "missing-delay.yaml",
+                       {{"rig/table-delay.yaml", "rig/no-table-delay.yaml"}});
+  errors = load_errors(path);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_THAT(errors[0],
+              MatchesRegex(".*/missing-delay\\.yaml:19:43: compensation\\.delay_from: cannot open "
+                           "'.*/rig/no-table-delay\\.yaml' \\(no such file\\)"));
+}
+
+// read_layered threw at a referenced file's first error: the scenario's own errors were lost.
+TEST(SpaceHilConfig, ErrorsInAReferencedFileAndInTheScenarioAreAllReported) {
+  const std::string bad_gains = space_test::write_temp(
+      "bad-gains.yaml", "force_scale: [10, 10, 10, 10, 10, 10]\ndamping: [0.3, -1, 0, 0, 0, 0]\n");
+  const std::string path =
+      scenario_copy("hils2.yaml", "two-files-bad.yaml",
+                    {{teleop_test::kConfig + "/teleop/thesis-table-2.2.yaml", bad_gains},
+                     {"- [4.0, 2.7]", "- [4.0, x]"}});
+  EXPECT_THAT(
+      load_errors(path),
+      ElementsAre(
+          EndsWith("/bad-gains.yaml:2:16: damping[1]: expected a non-negative number, got -1"),
+          EndsWith("/two-files-bad.yaml:29:13: operator.master_force_N[3][1]: expected a number, "
+                   "got 'x'")));
+}
+
+TEST(SpaceHilConfig, AMissingMappingIsOneError) {
+  const std::string path =
+      scenario_copy("hils2.yaml", "no-payload.yaml", {{kPayloadKey + "\n", ""}});
+  EXPECT_THAT(
+      load_errors(path),
+      ElementsAre(EndsWith(
+          "/no-payload.yaml:10:1: (top level): missing required key 'payload' (a mapping)")));
+}
+
+TEST(SpaceHilConfig, ABadMomentumWindowIsOneError) {
+  const std::string path =
+      scenario_copy("hils-validity.yaml", "bad-window.yaml",
+                    {{"momentum_window_s: [1.0, 40.0]", "momentum_window_s: [x, 40.0]"}});
+  const std::vector<std::string> errors = load_errors(path);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_THAT(errors[0],
+              MatchesRegex(".*/bad-window\\.yaml:28:23: metrics\\.momentum_window_s\\[0\\]: "
+                           "expected a non-negative number, got 'x'"));
 }
 
 }  // namespace

@@ -108,4 +108,97 @@ TEST(MothCli, RunWithoutOutPicksAFreshFolderUnderRuns) {
   EXPECT_THAT(r.output, HasSubstr("wrote      runs/demo-"));
 }
 
+// The README: "Exit status: 0 on success, 1 on a fault, 2 on bad input", for every bad input,
+// CLI11's parse errors (105, 106, ...) included.
+TEST(MothCli, EveryKindOfBadInputExitsTwo) {
+  const Result none = run("");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  const Result missing = run("run /nonexistent/scenario.yaml --clock stepped");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_THAT(missing.output,
+              HasSubstr("/nonexistent/scenario.yaml: cannot open the file (no such file)"));
+  const Result clock = run("run " + kDemo + " --clock bogus");
+  EXPECT_EQ(clock.exit_code, 2) << clock.output;
+  EXPECT_THAT(clock.output, HasSubstr("--clock: bogus not in {stepped,realtime}"));
+  const Result unknown = run("run " + kDemo + " --no-such-option");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  const Result check_missing = run("check-config /nonexistent/scenario.yaml");
+  EXPECT_EQ(check_missing.exit_code, 2) << check_missing.output;
+  EXPECT_EQ(run("run --help").exit_code, 0);
+  EXPECT_EQ(run("check-config --help").exit_code, 0);
+}
+
+// Lines of `output` that are errors in the file:line:col form for `file`.
+int error_lines(const std::string& output, const std::string& file) {
+  std::istringstream in(output);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(file + ":", 0) == 0 && line.find(": ok (") == std::string::npos &&
+        line.find(" error(s) (checked as") == std::string::npos) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+TEST(MothCli, ADuplicateKeyIsRefusedByRunAndCheckConfig) {
+  const std::string dir = temp_dir("duplicate");
+  const std::string file = dir + "/dup.yaml";
+  std::ofstream(file) << "kind: demo\nduration_s: 40\nplant: {mass_kg: 2.0}\nduration_s: 0.5\n";
+  const std::string message = file +
+                              ":4:1: duration_s: duplicate key 'duration_s' (first given at line "
+                              "2; YAML keys must be unique)";
+  const Result check = run("check-config " + file);
+  EXPECT_EQ(check.exit_code, 2) << check.output;
+  EXPECT_THAT(check.output, HasSubstr(message));
+  EXPECT_EQ(error_lines(check.output, file), 1) << check.output;
+  const Result r = run("run " + file + " --clock stepped --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(message));
+}
+
+TEST(MothCli, CheckConfigChecksStandaloneModelFilesAndSaysAsWhat) {
+  const std::string config = std::string(MOTH_SOURCE_DIR) + "/config";
+  const struct {
+    const char* file;
+    const char* as;
+  } rows[] = {{"/payloads/payload-4500kg.yaml", "(checked as a payload file)"},
+              {"/rig/tables.yaml", "(checked as a tables file)"},
+              {"/rig/slave-rig.yaml", "(checked as a slave rig file)"},
+              {"/teleop/thesis-table-2.2.yaml", "(checked as a teleop gains file)"},
+              {"/robots/hrp2.urdf", "(checked as a robot: 'hrp2', 30 joints"},
+              {"/scenarios/hils2.yaml", "(checked as a scenario of kind space_hil, 9 tasks)"}};
+  for (const auto& row : rows) {
+    const Result r = run("check-config " + config + row.file);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(config + row.file + ": ok " + row.as));
+  }
+  const std::string dir = temp_dir("standalone");
+  std::ofstream(dir + "/payload.yaml") << "name: p\nmass_kg: .nan\ninertia_kgm2: [1, 1, 1]\n";
+  const Result bad = run("check-config " + dir + "/payload.yaml");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(
+      bad.output,
+      HasSubstr(dir + "/payload.yaml:2:10: mass_kg: expected a positive number, got '.nan'"));
+  EXPECT_THAT(bad.output, HasSubstr("1 error(s) (checked as a payload file)"));
+  EXPECT_EQ(error_lines(bad.output, dir + "/payload.yaml"), 1) << bad.output;
+  std::ofstream(dir + "/what.yaml") << "colour: blue\n";
+  const Result unknown = run("check-config " + dir + "/what.yaml");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_THAT(unknown.output, HasSubstr("cannot tell what kind of file this is"));
+}
+
+TEST(MothCli, AMissingReferencedFileIsReportedAtItsKey) {
+  const std::string dir = temp_dir("missing-ref");
+  const std::string file = dir + "/cor.yaml";
+  std::ofstream(file)
+      << "kind: cor_collision\nduration_s: 1\npayload: {file: nowhere.yaml}\n"
+         "contact: {natural_frequency_hz: 3}\ntables: {}\ncompensation: {mode: \"off\"}\n";
+  const Result r = run("check-config " + file);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(file + ":3:17: payload.file: cannot open '" + dir +
+                                  "/nowhere.yaml' (no such file)"));
+  EXPECT_EQ(error_lines(r.output, file), 1) << r.output;
+}
+
 }  // namespace

@@ -1,0 +1,35 @@
+#pragma once
+// Helpers for the model reader tests: files in a private temp folder, read with one reader.
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "hil/config/reader.h"
+
+namespace moth::hil::config::test {
+
+inline std::string temp_dir() {
+  const auto dir = std::filesystem::temp_directory_path() / "moth-model-readers-test";
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+inline std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = temp_dir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Writes `text` as `name`, reads its root mapping with read(root, doc), closes it (unknown keys)
+// and returns every error recorded: the file's and those of the files it refers to.
+template <class Read>
+std::vector<std::string> errors_of(const std::string& name, const std::string& text, Read read) {
+  Document doc = Document::load(write_file(name, text));
+  Map root = doc.root();
+  read(root, doc);
+  root.done();
+  return doc.errors();
+}
+
+}  // namespace moth::hil::config::test
