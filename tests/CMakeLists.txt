@@ -3,13 +3,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every test binary links the counting allocation hook and common/alloc_hook_check.cc, a global
+# environment that fails the binary if the hook is missing or does not count (compiled once).
+add_library(moth_test_alloc_check OBJECT common/alloc_hook_check.cc)
+target_link_libraries(moth_test_alloc_check PRIVATE moth_rt_core GTest::gtest)
+
 # moth_add_test(NAME SOURCES a.cc b.cc LIBS moth_control LABELS unit [TIMEOUT s])
 function(moth_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
-  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:moth_alloc_hook>)
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:moth_test_alloc_check>
+                 $<TARGET_OBJECTS:moth_alloc_hook>)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} moth_rt_core GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE MOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MOTH_BINARY_DIR="${PROJECT_BINARY_DIR}")

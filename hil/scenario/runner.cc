@@ -12,38 +12,54 @@
 namespace moth::hil {
 namespace {
 
-// Writes log.csv as rows arrive, and keeps them if asked; prints the progress line.
-class RunWriter final : public rt::RunObserver {
+// log.csv, written as rows arrive: the row consumer "csv", on run()'s thread.
+class CsvWriter final : public rt::RowSink {
  public:
-  RunWriter(const RunOptions& options, const std::vector<std::string>& names,
-            std::vector<rt::SignalRow>* kept)
-      : options_(options), names_(names), kept_(kept) {
-    if (!options.out_dir.empty()) {
-      const std::string path = options.out_dir + "/log.csv";
-      csv_ = std::fopen(path.c_str(), "w");
-      if (csv_ == nullptr) throw std::runtime_error("cannot write " + path);
-      std::setvbuf(csv_, nullptr, _IOFBF, 1 << 20);
-      std::fputs("cycle,time_s", csv_);
-      for (const auto& n : names_) std::fprintf(csv_, ",%s", n.c_str());
-      std::fputc('\n', csv_);
-    }
-    tty_ = isatty(STDERR_FILENO) != 0;
+  CsvWriter(const std::string& path, const std::vector<std::string>& names)
+      : columns_(names.size()) {
+    csv_ = std::fopen(path.c_str(), "w");
+    if (csv_ == nullptr) throw std::runtime_error("cannot write " + path);
+    std::setvbuf(csv_, nullptr, _IOFBF, 1 << 20);
+    std::fputs("cycle,time_s", csv_);
+    for (const auto& n : names) std::fprintf(csv_, ",%s", n.c_str());
+    std::fputc('\n', csv_);
   }
-  ~RunWriter() override { close(); }
-  RunWriter(const RunWriter&) = delete;
-  RunWriter& operator=(const RunWriter&) = delete;
+  ~CsvWriter() override { close(); }
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
 
   void close() {
     if (csv_ != nullptr) std::fclose(csv_);
     csv_ = nullptr;
   }
 
-  void on_row(const rt::SignalRow& row) override {
-    if (kept_ != nullptr) kept_->push_back(row);
+  void on_row(const rt::RowView& row) override {
     if (csv_ == nullptr) return;
     std::fprintf(csv_, "%llu,%.6f", static_cast<unsigned long long>(row.cycle), row.time_s);
-    for (std::size_t i = 0; i < names_.size(); ++i) std::fprintf(csv_, ",%.9g", row.values[i]);
+    for (std::size_t i = 0; i < columns_; ++i) std::fprintf(csv_, ",%.9g", row.values[i]);
     std::fputc('\n', csv_);
+  }
+
+ private:
+  std::size_t columns_;
+  std::FILE* csv_ = nullptr;
+};
+
+// Keeps a copy of every row (RunOptions::keep_rows): the row consumer "rows".
+class RowKeeper final : public rt::RowSink {
+ public:
+  explicit RowKeeper(std::vector<rt::SignalRow>& kept) : kept_(kept) {}
+  void on_row(const rt::RowView& row) override { kept_.push_back(rt::SignalRow::copy_of(row)); }
+
+ private:
+  std::vector<rt::SignalRow>& kept_;
+};
+
+// The progress line on stderr, and the stop flag.
+class RunWatcher final : public rt::RunObserver {
+ public:
+  explicit RunWatcher(const RunOptions& options) : options_(options) {
+    tty_ = isatty(STDERR_FILENO) != 0;
   }
 
   void on_progress(const rt::Progress& p) override {
@@ -72,9 +88,6 @@ class RunWriter final : public rt::RunObserver {
 
  private:
   const RunOptions& options_;
-  const std::vector<std::string>& names_;
-  std::vector<rt::SignalRow>* kept_;
-  std::FILE* csv_ = nullptr;
   bool tty_ = false;
   int last_decile_ = -1;
 };
@@ -107,10 +120,19 @@ RunOutcome run_scenario(Scenario& scenario, const RunOptions& options) {
 
   RunOutcome outcome;
   outcome.signal_names = executive.signals().names();
-  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
-  RunWriter writer(options, outcome.signal_names, options.keep_rows ? &outcome.rows : nullptr);
-  outcome.result = executive.run(writer);
-  writer.close();
+  std::optional<CsvWriter> csv;
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    csv.emplace(options.out_dir + "/log.csv", outcome.signal_names);
+    executive.add_row_sink("csv", *csv);
+  }
+  RowKeeper keeper(outcome.rows);
+  if (options.keep_rows) executive.add_row_sink("rows", keeper);
+  if (options.before_run) options.before_run(executive);
+  RunWatcher watcher(options);
+  outcome.result = executive.run(watcher);
+  if (options.after_run) options.after_run();
+  if (csv) csv->close();
 
   for (const auto& task : scenario.tasks) task->report(outcome.metrics);
   outcome.wakeup_latency = rt::summarize(executive.stats().wakeup_latency);

@@ -4,8 +4,10 @@
 //
 // Output files (when out_dir is set):
 //   DIR/log.csv       one row per logged cycle: cycle, time_s, then every registered signal
+//                     (written by the row consumer "csv"; kept rows come through "rows")
 //   DIR/summary.json  scenario, state, faults, cycle statistics, RT set-up, "metrics"
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +26,13 @@ struct RunOptions {
   bool keep_rows = false;              // keep every logged row in RunOutcome::rows (tests)
   bool show_progress = false;          // one progress line on stderr
   const std::atomic<bool>* stop_flag = nullptr;  // set (e.g. by SIGINT) to request a safe stop
+  // Called after configure() and before run(): register row consumers (a DDS publisher, a
+  // recorder), take input writers. Consumers on other threads must drain until closed().
+  std::function<void(rt::Executive&)> before_run;
+  // Called once run() has returned (the consumers are closed), while the executive still exists:
+  // join the threads started in before_run here. The executive, with the consumers' rings and
+  // the input slots, is destroyed after it.
+  std::function<void()> after_run;
 };
 
 struct RunOutcome {

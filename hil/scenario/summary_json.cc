@@ -73,6 +73,12 @@ std::string summary_json(const Scenario& scenario, const rt::ExecutiveConfig& co
   out << "    \"missed_slots\": " << outcome.missed_slots << ",\n";
   out << "    \"rows_logged\": " << r.rows_logged << ",\n";
   out << "    \"rows_lost\": " << r.rows_lost << ",\n";
+  out << "    \"rows_lost_per_consumer\": {";
+  for (std::size_t i = 0; i < r.rows_lost_per_consumer.size(); ++i) {
+    const auto& lost = r.rows_lost_per_consumer[i];
+    out << (i ? ", " : "") << quote(lost.consumer) << ": " << lost.rows;
+  }
+  out << "},\n";
   out << "    \"rt_allocations\": " << r.rt_allocations << ",\n";
   out << "    \"allocation_guard\": " << (r.allocation_guard_active ? "true" : "false") << "\n";
   out << "  },\n";

@@ -68,9 +68,16 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
     }
     t.done();
   }
+  OperatorSource operator_source = OperatorSource::kScript;
   {
+    // source: script (master_force_N, the default) or input (the executive's "operator" input
+    // slot, written from outside: then no script is read).
     config::Map o = root.map("operator");
-    m->script = read_operator(o);
+    if (o.choice_or("source", "script", {"script", "input"}) == "input") {
+      operator_source = OperatorSource::kInput;
+    } else {
+      m->script = read_operator(o);
+    }
     o.done();
   }
   if (auto r = root.map_if("slave_rig")) {
@@ -94,7 +101,7 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
   const Eigen::Vector3d payload_home_m = Eigen::Vector3d::Zero();
   const plant::Pose6 table_home = plant::Pose6::Zero();
   TeleopBus& bus = m->bus;
-  out.tasks.push_back(std::make_unique<EarthTask>(m->script, m->earth, bus));
+  out.tasks.push_back(std::make_unique<EarthTask>(m->script, m->earth, bus, operator_source));
   out.tasks.push_back(std::make_unique<UplinkTask>(m->teleop.delay_s, bus));
   out.tasks.push_back(std::make_unique<SlaveLawTask>(m->teleop.slave_law, bus));
   out.tasks.push_back(std::make_unique<HilPayloadTask>(m->payload, bus, m->payload_bus));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "control/payload/pose6.h"
+#include "rt/core/cycle_clock.h"
 
 namespace moth::hil {
 namespace {
@@ -29,7 +30,7 @@ void write3(const Slots& slots, const V& v) noexcept {
 
 // ---------------------------------------------------------------------------------- earth
 void EarthTask::configure(rt::TaskSetup& setup) {
-  control::validate(script_);
+  if (source_ == OperatorSource::kScript) control::validate(script_);
   control::validate(model_);
   control::reset(bus_.earth, Pose6::Zero());
   bus_.master_force_N.setZero();
@@ -42,10 +43,24 @@ void EarthTask::configure(rt::TaskSetup& setup) {
   add3(setup, "v_t", "mps", v_t_);
   x_s_earth_ = setup.signals.add("x_s_on_earth_x_m");
   f_s_earth_ = setup.signals.add("f_s_on_earth_x_N");
+  if (source_ == OperatorSource::kInput) {
+    operator_input_ = setup.input_registry().add<OperatorInput>(kOperatorInput);
+    input_sequence_ = setup.signals.add("operator_input_seq");
+    input_age_s_ = setup.signals.add("operator_input_age_s");
+  }
 }
 
 rt::Status EarthTask::step(const rt::CycleTime& time) noexcept {
-  bus_.master_force_N = control::master_force_at(script_, script_data_, time.time_s);
+  if (source_ == OperatorSource::kScript) {
+    bus_.master_force_N = control::master_force_at(script_, script_data_, time.time_s);
+  } else {
+    (void)operator_input_.update();  // false: nothing new, the last value holds
+    bus_.master_force_N = Eigen::Map<const Vector6>(operator_input_.value().master_force_N);
+    const bool any = operator_input_.has_value();
+    *input_sequence_ = static_cast<double>(operator_input_.stamp().sequence);
+    *input_age_s_ =
+        any ? 1e-9 * static_cast<double>(operator_input_.age_ns(rt::monotonic_now_ns())) : -1.0;
+  }
   if (!control::step_earth_side(model_, bus_.earth, bus_.master_force_N, time.period_s)) {
     fault_.set("earth: the virtual arm or payload reached pitch +-90 deg (B(phi) is singular)");
     return rt::Status::kFault;

@@ -56,11 +56,22 @@ struct TeleopBus {
   DownlinkSample on_earth;                     // the downlink's output, DownlinkTask
 };
 
+// Where the operator's f_m comes from: the scenario's script, or the executive's input slot
+// kOperatorInput, written from outside the cycle (the operator over DDS, a test).
+enum class OperatorSource : std::uint8_t { kScript, kInput };
+
+// What the operator sends through the input slot (trivially copyable: it crosses a triple
+// buffer). Until the first value arrives f_m is zero; after that the last value holds.
+struct OperatorInput {
+  double master_force_N[6]{};  // f_m: force [N] then torque [Nm], the same frame as the script's
+};
+inline constexpr const char* kOperatorInput = "operator";
+
 class EarthTask final : public rt::Task {
  public:
   EarthTask(const control::OperatorScriptModel& script, const control::EarthSideModel& model,
-            TeleopBus& bus)
-      : script_(script), model_(model), bus_(bus) {}
+            TeleopBus& bus, OperatorSource source = OperatorSource::kScript)
+      : script_(script), model_(model), bus_(bus), source_(source) {}
   [[nodiscard]] const char* name() const noexcept override { return "earth"; }
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
@@ -70,6 +81,10 @@ class EarthTask final : public rt::Task {
   const control::EarthSideModel& model_;
   TeleopBus& bus_;
   control::OperatorScriptData script_data_;
+  OperatorSource source_;
+  rt::InputReader<OperatorInput> operator_input_;  // source kInput only
+  double* input_sequence_{};                       // operator_input_seq: 0 until the first value
+  double* input_age_s_{};                          // operator_input_age_s: -1 until then
   double* f_m_[3]{};
   double* x_vir_[3]{};
   double* v_vir_[3]{};

@@ -1,7 +1,5 @@
 #include "rt/core/executive.h"
 
-#include <sched.h>
-
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -12,18 +10,19 @@
 namespace moth::rt {
 
 Executive::Executive(const ExecutiveConfig& config, std::vector<Task*> tasks)
-    : config_(config),
-      tasks_(std::move(tasks)),
-      stats_(std::make_unique<CycleStats>()),
-      rows_(std::make_unique<SpscRing<SignalRow, kRowRingSize>>()) {
+    : config_(config), tasks_(std::move(tasks)), stats_(std::make_unique<CycleStats>()) {
   if (config_.period_ns <= 0) throw std::invalid_argument("executive: period must be positive");
   if (config_.log_every_n_cycles < 1) config_.log_every_n_cycles = 1;
+  if (!(config_.row_buffer_s > 0.0)) {
+    throw std::invalid_argument("executive: row_buffer_s must be positive");
+  }
 }
 
 Executive::~Executive() = default;
 
 void Executive::configure() {
-  TaskSetup setup{signals_, static_cast<double>(config_.period_ns) * 1e-9};
+  if (configured_) throw std::logic_error("executive: configured twice");
+  TaskSetup setup{signals_, static_cast<double>(config_.period_ns) * 1e-9, config_.clock, &inputs_};
   for (Task* task : tasks_) {
     try {
       task->configure(setup);
@@ -31,7 +30,35 @@ void Executive::configure() {
       throw std::runtime_error(std::string("task '") + task->name() + "': " + e.what());
     }
   }
+  // Every task has registered what it writes and reads: the row width and the input slots are
+  // fixed from here on, and each consumer's ring holds row_buffer_s of logged rows.
+  signals_.freeze();
+  inputs_.freeze();
+  const double rows_per_s =
+      1e9 / (static_cast<double>(config_.period_ns) * config_.log_every_n_cycles);
+  rows_.configure(signals_, static_cast<std::size_t>(std::ceil(config_.row_buffer_s * rows_per_s)));
   configured_ = true;
+}
+
+RowConsumer& Executive::add_row_consumer(const std::string& name) {
+  if (!configured_ || ran_) {
+    throw std::logic_error("row consumer '" + name +
+                           "': register it after configure() and before run()");
+  }
+  return rows_.add(name);
+}
+
+void Executive::add_row_sink(const std::string& name, RowSink& sink) {
+  RowConsumer& consumer = add_row_consumer(name);
+  sinks_.emplace_back(&consumer, &sink);
+}
+
+std::size_t Executive::drain_sinks() {
+  std::size_t drained = 0;
+  for (auto& [consumer, sink] : sinks_) {
+    drained += consumer->drain([sink](const RowView& row) { sink->on_row(row); });
+  }
+  return drained;
 }
 
 void Executive::apply(Event event) noexcept {
@@ -45,18 +72,6 @@ void Executive::latch_fault(const CycleTime& time, const char* who, const char* 
   fault_latched_ = true;
   fault_.set("fault at cycle %llu (t=%.3f s): %s: %s", static_cast<unsigned long long>(time.cycle),
              time.time_s, who, reason);
-}
-
-bool Executive::publish_row(std::uint64_t cycle, double time_s) noexcept {
-  SignalRow& row = signals_.current_row();
-  row.cycle = cycle;
-  row.time_s = time_s;
-  if (config_.clock == ClockKind::kStepped) {
-    // Virtual time: wait for the consumer rather than lose a row. The producer's view of the
-    // size is an upper bound, so once it shows room the push cannot fail.
-    while (rows_->size_approx() >= rows_->capacity()) sched_yield();
-  }
-  return rows_->try_push(row);  // real time: a full ring drops the row, and the ring counts it
 }
 
 void Executive::cycle_thread_main() {
@@ -88,7 +103,8 @@ void Executive::cycle_thread_main() {
       static_cast<std::uint64_t>(std::llround(config_.safe_stop_timeout_s / period_s));
   std::int64_t deadline_ns = origin_ns;
   std::uint64_t slot = 0;          // deadline index, skipped slots included
-  std::uint64_t stopping_since = 0;
+  std::uint64_t stopping_since = 0;  // slot of the first stopping cycle
+  bool stopping_started = false;
   bool started = false;
 
   while (!is_terminal(state_.load(std::memory_order_relaxed))) {
@@ -129,9 +145,13 @@ void Executive::cycle_thread_main() {
       } else if (slot + 1 >= run_cycles) {
         apply(Event::kDurationElapsed);
       }
-      state = state_.load(std::memory_order_relaxed);
-      if (state == State::kStopping) stopping_since = slot + 1;
     } else if (state == State::kStopping) {
+      // The timeout counts from the safe stop's first cycle, however it began (duration, fault,
+      // or a stop request, which lands here in the cycle that received it).
+      if (!stopping_started) {
+        stopping_started = true;
+        stopping_since = slot;
+      }
       bool all_done = true;
       for (Task* task : tasks_) {
         if (task->stopping_step(time) != StopProgress::kDone) all_done = false;
@@ -152,7 +172,9 @@ void Executive::cycle_thread_main() {
     }
 
     if (slot % static_cast<std::uint64_t>(config_.log_every_n_cycles) == 0) {
-      (void)publish_row(slot, time.time_s);
+      // Stepped: virtual time, so wait for every consumer rather than lose a row. Real time: a
+      // full ring drops the row for that consumer only, and counts it.
+      rows_.push(slot, time.time_s, config_.clock == ClockKind::kStepped);
     }
     cycles_run_.fetch_add(1, std::memory_order_relaxed);
     sim_time_ns_.store(deadline_ns - origin_ns, std::memory_order_relaxed);
@@ -173,10 +195,13 @@ void Executive::cycle_thread_main() {
   }
   rt_allocations_.store(rt_allocation_count() - allocations_before, std::memory_order_relaxed);
   mark_this_thread_rt(false);
+  thread_done_.store(true, std::memory_order_release);
 }
 
 RunResult Executive::run(RunObserver& observer) {
   if (!configured_) configure();
+  if (ran_) throw std::logic_error("executive: run() called twice");
+  ran_ = true;
   RunResult result;
   result.allocation_guard_active = allocation_hook_installed();
   if (config_.clock == ClockKind::kRealtime) result.rt_setup = prepare_process(config_.rt);
@@ -192,6 +217,7 @@ RunResult Executive::run(RunObserver& observer) {
   if (config_.rt.require && config_.clock == ClockKind::kRealtime && !result.rt_setup.all_ok()) {
     (void)requests_.try_push(Request::kStop);
     cycle_thread.join();
+    rows_.close();
     std::string failed;
     for (const auto& s : result.rt_setup.steps) {
       if (!s.ok && !s.skipped) failed += "\n  " + s.step + ": " + s.detail;
@@ -202,28 +228,24 @@ RunResult Executive::run(RunObserver& observer) {
 
   bool stop_sent = false;
   double next_progress_s = 0.0;
-  SignalRow row;
   auto progress = [&] {
     return Progress{static_cast<double>(sim_time_ns_.load(std::memory_order_relaxed)) * 1e-9, wall_s(),
                     config_.duration_s, cycles_run_.load(std::memory_order_relaxed), state()};
   };
   for (;;) {
-    const bool finished = is_terminal(state());  // read before draining: no row comes after
-    bool drained_any = false;
-    while (rows_->try_pop(row)) {
-      observer.on_row(row);
-      ++result.rows_logged;
-      drained_any = true;
-    }
+    // Read before draining: once the cycle thread is done, no row comes after this drain.
+    const bool finished = thread_done_.load(std::memory_order_acquire);
+    const std::size_t drained = drain_sinks();
     if (finished) break;
     if (!stop_sent && observer.stop_requested()) stop_sent = requests_.try_push(Request::kStop);
     if (wall_s() >= next_progress_s) {
       observer.on_progress(progress());
       next_progress_s = wall_s() + 0.2;
     }
-    if (!drained_any) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    if (drained == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   cycle_thread.join();
+  rows_.close();  // consumers on other threads see closed() and finish their last drain
   observer.on_progress(progress());
 
   result.state = state();
@@ -231,7 +253,11 @@ RunResult Executive::run(RunObserver& observer) {
   result.cycles = cycles_run_.load();
   result.sim_time_s = static_cast<double>(sim_time_ns_.load()) * 1e-9;
   result.wall_time_s = wall_s();
-  result.rows_lost = rows_->dropped_total();
+  result.rows_logged = rows_.rows_offered();
+  for (const auto& consumer : rows_.consumers()) {
+    result.rows_lost_per_consumer.push_back({consumer->name(), consumer->rows_lost()});
+    result.rows_lost += consumer->rows_lost();
+  }
   result.rt_allocations = rt_allocations_.load();
   result.ignored_requests = ignored_requests_.load();
   return result;

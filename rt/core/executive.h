@@ -4,21 +4,28 @@
 // Threads. run() is called on the non-RT side. It starts the cycle thread, which sets itself up
 // (SCHED_FIFO, affinity, stack prefault), marks itself RT for the allocation guard and then only
 // talks to the rest through lock-free buffers:
-//   non-RT -> RT: requests (start, stop) through an SpscRing;
-//   RT -> non-RT: one SignalRow per logged cycle through an SpscRing sized for > 1 s, and the
-//   state and statistics as atomics.
-// In stepped mode the clock advances exactly one period per cycle and nothing sleeps; when the
-// log ring is full the cycle thread waits for the consumer instead of dropping (time is virtual,
-// and nothing may be lost). In real-time mode a full ring drops the row and counts it.
+//   non-RT -> RT: requests (start, stop) through an SpscRing, and the inputs (InputRegistry:
+//   named LatestValue slots that tasks register at configure time and outside sources write);
+//   RT -> non-RT: each logged cycle's row to every row consumer (RowFanout: a ring per consumer
+//   holding >= config.row_buffer_s of rows), and the state and statistics as atomics.
+// Row consumers are registered after configure() and before run(), each with a name: a RowSink
+// is called back on run()'s thread, a RowConsumer is drained by a thread of the caller's.
+// In stepped mode the clock advances exactly one period per cycle and nothing sleeps; when a
+// consumer's ring is full the cycle thread waits for that consumer instead of dropping (time is
+// virtual, and nothing may be lost). In real-time mode a full ring drops the row for that
+// consumer only and counts it (RunResult::rows_lost_per_consumer).
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "rt/core/cycle_stats.h"
 #include "rt/core/executive_config.h"
+#include "rt/core/input_registry.h"
+#include "rt/core/row_fanout.h"
 #include "rt/core/rt_setup.h"
 #include "rt/core/signal_log.h"
 #include "rt/core/spsc_ring.h"
@@ -40,10 +47,21 @@ struct Progress {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  virtual void on_row(const SignalRow& /*row*/) {}
   virtual void on_progress(const Progress& /*progress*/) {}
   // Polled about every millisecond; true asks for a safe stop (e.g. after SIGINT).
   virtual bool stop_requested() { return false; }
+};
+
+// A row consumer called back on the thread that called run() (Executive::add_row_sink).
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  virtual void on_row(const RowView& row) = 0;
+};
+
+struct RowsLost {
+  std::string consumer;
+  std::uint64_t rows{};
 };
 
 struct RunResult {
@@ -52,8 +70,10 @@ struct RunResult {
   std::uint64_t cycles{};         // cycles run (skipped slots not included)
   double sim_time_s{};            // time of the last cycle
   double wall_time_s{};
-  std::uint64_t rows_logged{};
-  std::uint64_t rows_lost{};      // dropped because the consumer fell behind (real-time only)
+  std::uint64_t rows_logged{};  // rows the cycle logged (each offered to every consumer)
+  std::uint64_t rows_lost{};    // sum of rows_lost_per_consumer (must stay 0)
+  // Rows each consumer lost because it fell behind (real-time only), in registration order.
+  std::vector<RowsLost> rows_lost_per_consumer;
   std::uint64_t rt_allocations{};  // heap allocations on the cycle thread after start (must be 0)
   std::uint64_t ignored_requests{};
   bool allocation_guard_active{};
@@ -72,6 +92,16 @@ class Executive {
   // exception propagates with the task's name prefixed.
   void configure();
 
+  // Non-RT, after configure() and before run(): a consumer of every logged row, read by a thread
+  // of the caller's (which must drain it while the run goes on, see row_fanout.h). Throws
+  // std::invalid_argument on a duplicate name, std::logic_error outside that window.
+  RowConsumer& add_row_consumer(const std::string& name);
+  // Same, drained on run()'s thread: sink.on_row() for every row. The sink must outlive run().
+  void add_row_sink(const std::string& name, RowSink& sink);
+
+  // The input slots the tasks registered; writers are taken after configure() (any thread).
+  [[nodiscard]] InputRegistry& inputs() noexcept { return inputs_; }
+
   // Runs to the end: arm, start, duration, safe stop. Throws std::runtime_error when RT set-up
   // fails and config.rt.require is set (nothing has moved then).
   RunResult run(RunObserver& observer);
@@ -81,29 +111,31 @@ class Executive {
   [[nodiscard]] State state() const noexcept { return state_.load(std::memory_order_acquire); }
   [[nodiscard]] const ExecutiveConfig& config() const noexcept { return config_; }
 
-  static constexpr std::size_t kRowRingSize = 1024;  // > 1 s of rows at 1 kHz
-
  private:
   enum class Request : std::uint8_t { kStart, kStop };
 
   void cycle_thread_main();
   void apply(Event event) noexcept;
   void latch_fault(const CycleTime& time, const char* who, const char* reason) noexcept;
-  [[nodiscard]] bool publish_row(std::uint64_t cycle, double time_s) noexcept;
+  std::size_t drain_sinks();  // run()'s thread: every sink's waiting rows
 
   ExecutiveConfig config_;
   std::vector<Task*> tasks_;
   SignalRegistry signals_;
   std::unique_ptr<CycleStats> stats_;
-  std::unique_ptr<SpscRing<SignalRow, kRowRingSize>> rows_;
+  InputRegistry inputs_;
+  RowFanout rows_;
+  std::vector<std::pair<RowConsumer*, RowSink*>> sinks_;
   SpscRing<Request, 16> requests_;
   std::atomic<State> state_{State::kConfigured};
   std::atomic<bool> thread_ready_{false};
+  std::atomic<bool> thread_done_{false};  // the cycle thread has pushed its last row
   std::atomic<std::uint64_t> cycles_run_{0};
   std::atomic<std::int64_t> sim_time_ns_{0};
   std::atomic<std::uint64_t> ignored_requests_{0};
   std::atomic<std::uint64_t> rt_allocations_{0};
   bool configured_ = false;
+  bool ran_ = false;
   bool fault_latched_ = false;  // RT thread only
   FaultText fault_;             // written by the RT thread before it publishes a terminal state
   RtSetupReport thread_report_;  // written by the cycle thread before thread_ready_

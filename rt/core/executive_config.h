@@ -30,6 +30,7 @@ struct ExecutiveConfig {
   double duration_s = 10.0;            // run length; the safe stop follows
   double safe_stop_timeout_s = 2.0;    // longest safe stop before a forced stop (and a fault)
   int log_every_n_cycles = 1;          // log.csv decimation (1: every cycle)
+  double row_buffer_s = 1.0;           // each row consumer's ring holds this much of logged rows
   RtSetupConfig rt;
 };
 

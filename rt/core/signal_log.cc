@@ -5,13 +5,14 @@
 namespace moth::rt {
 
 double* SignalRegistry::add(const std::string& name) {
-  if (index_of(name) >= 0) throw std::invalid_argument("signal '" + name + "' registered twice");
-  if (names_.size() >= kMaxSignals) {
-    throw std::invalid_argument("signal '" + name + "': more than " + std::to_string(kMaxSignals) +
-                                " signals registered");
+  if (frozen_) {
+    throw std::logic_error("signal '" + name + "' registered after configure (the row is sized)");
   }
+  if (index_of(name) >= 0) throw std::invalid_argument("signal '" + name + "' registered twice");
+  const std::size_t i = names_.size();
+  if (i % kChunkValues == 0) chunks_.push_back(std::make_unique<double[]>(kChunkValues));
   names_.push_back(name);
-  return &row_.values[names_.size() - 1];
+  return &chunks_[i / kChunkValues][i % kChunkValues];
 }
 
 int SignalRegistry::index_of(const std::string& name) const noexcept {
@@ -19,6 +20,17 @@ int SignalRegistry::index_of(const std::string& name) const noexcept {
     if (names_[i] == name) return static_cast<int>(i);
   }
   return -1;
+}
+
+std::vector<std::span<const double>> SignalRegistry::pieces() const {
+  std::vector<std::span<const double>> out;
+  std::size_t left = names_.size();
+  for (const auto& chunk : chunks_) {
+    const std::size_t n = left < kChunkValues ? left : kChunkValues;
+    out.emplace_back(chunk.get(), n);
+    left -= n;
+  }
+  return out;
 }
 
 }  // namespace moth::rt

@@ -13,7 +13,10 @@
 //   stop()       RT thread, once, after the safe stop.
 //   report()     non-RT, after the loop has ended: metrics for summary.json.
 #include <cstdint>
+#include <stdexcept>
 
+#include "rt/core/executive_config.h"
+#include "rt/core/input_registry.h"
 #include "rt/core/metrics.h"
 #include "rt/core/signal_log.h"
 #include "rt/core/status.h"
@@ -35,6 +38,17 @@ enum class StopProgress : std::uint8_t { kDone, kInProgress };
 struct TaskSetup {
   SignalRegistry& signals;
   double period_s;
+  // How time runs. Stepped: time is virtual, so a task that talks to devices (a CAN task) waits
+  // for their answers within the cycle. Real time: it must never wait; a late answer is late.
+  ClockKind clock = ClockKind::kStepped;
+  // Inputs from outside the cycle (input_registry.h). Null only for a task driven by hand,
+  // outside an executive (benchmarks); input_registry() throws then.
+  InputRegistry* inputs = nullptr;
+
+  [[nodiscard]] InputRegistry& input_registry() const {
+    if (inputs == nullptr) throw std::logic_error("no input registry (task outside an executive)");
+    return *inputs;
+  }
 };
 
 class Task {

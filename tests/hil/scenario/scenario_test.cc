@@ -80,7 +80,11 @@ TEST(DemoScenario, TwoSteppedRunsGiveIdenticalLogs) {
   const auto b = once();
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof(rt::SignalRow)), 0) << "row " << i;
+    ASSERT_EQ(a[i].cycle, b[i].cycle);
+    ASSERT_EQ(a[i].values.size(), b[i].values.size());
+    ASSERT_EQ(
+        std::memcmp(a[i].values.data(), b[i].values.data(), a[i].values.size() * sizeof(double)), 0)
+        << "row " << i;
   }
 }
 

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "rt/core/alloc_guard.h"
@@ -21,6 +24,7 @@ class CountingTask final : public Task {
     x_ = setup.signals.add("x_m");
     v_ = setup.signals.add("v_mps");
     dt_s_ = setup.period_s;
+    clock_ = setup.clock;
     history_.reserve(1);  // configure may allocate
   }
   Status start(const CycleTime& t) noexcept override {
@@ -29,6 +33,7 @@ class CountingTask final : public Task {
     return Status::kOk;
   }
   Status step(const CycleTime& t) noexcept override {
+    see(t);
     if (fault_at_s_ >= 0 && t.time_s >= fault_at_s_) {
       fault_.set("test fault at %.3f s", t.time_s);
       return Status::kFault;
@@ -41,7 +46,8 @@ class CountingTask final : public Task {
     *v_ = v_mps_;
     return Status::kOk;
   }
-  StopProgress stopping_step(const CycleTime&) noexcept override {
+  StopProgress stopping_step(const CycleTime& t) noexcept override {
+    see(t);
     ++stopping_steps_;
     return stopping_steps_ >= stop_cycles_ ? StopProgress::kDone : StopProgress::kInProgress;
   }
@@ -51,8 +57,17 @@ class CountingTask final : public Task {
   int starts_ = 0, stops_ = 0, stopping_steps_ = 0;
   std::uint64_t steps_ = 0, first_cycle_ = 99;
   double last_time_s_ = 0.0;
+  std::uint64_t last_cycle_ = 0;      // slot index of the last cycle seen (skips included)
+  std::uint64_t non_increasing_ = 0;  // cycles whose slot was not after the previous one
+  std::optional<ClockKind> clock_;    // what TaskSetup said
 
  private:
+  void see(const CycleTime& t) noexcept {
+    if (seen_any_ && t.cycle <= last_cycle_) ++non_increasing_;
+    seen_any_ = true;
+    last_cycle_ = t.cycle;
+  }
+  bool seen_any_ = false;
   double fault_at_s_;
   int stop_cycles_;
   double* x_ = nullptr;
@@ -62,9 +77,14 @@ class CountingTask final : public Task {
   std::vector<int> history_;
 };
 
-class RowCollector final : public RunObserver {
+// Keeps every row; registered as the row consumer "rows" of an executive (configures it).
+class RowCollector final : public RowSink {
  public:
-  void on_row(const SignalRow& row) override { rows.push_back(row); }
+  void on_row(const RowView& row) override { rows.push_back(SignalRow::copy_of(row)); }
+  void attach(Executive& exec) {
+    exec.configure();
+    exec.add_row_sink("rows", *this);
+  }
   std::vector<SignalRow> rows;
 };
 
@@ -79,8 +99,11 @@ TEST(Executive, SteppedRunStepsExactlyDurationOverPeriodCycles) {
   CountingTask task;
   Executive exec(stepped(2.0), {&task});
   RowCollector rows;
-  const RunResult r = exec.run(rows);
+  rows.attach(exec);
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
   EXPECT_EQ(r.state, State::kStopped);
+  EXPECT_EQ(task.clock_, ClockKind::kStepped);  // TaskSetup told the task
   EXPECT_EQ(task.starts_, 1);
   EXPECT_EQ(task.first_cycle_, 0u);
   EXPECT_EQ(task.steps_, 2000u);
@@ -91,6 +114,9 @@ TEST(Executive, SteppedRunStepsExactlyDurationOverPeriodCycles) {
   EXPECT_EQ(r.rows_logged, 2003u);
   EXPECT_EQ(rows.rows.size(), 2003u);
   EXPECT_EQ(r.rows_lost, 0u);
+  ASSERT_EQ(r.rows_lost_per_consumer.size(), 1u);
+  EXPECT_EQ(r.rows_lost_per_consumer[0].consumer, "rows");
+  EXPECT_EQ(r.rows_lost_per_consumer[0].rows, 0u);
   for (std::size_t i = 0; i < rows.rows.size(); ++i) ASSERT_EQ(rows.rows[i].cycle, i);
   // x = a t^2 / 2 with the semi-implicit Euler sum: a dt^2 n(n+1)/2.
   const double n = 2000;
@@ -153,10 +179,10 @@ TEST(Executive, SafeStopTimeoutIsAFault) {
   EXPECT_NE(r.fault.find("safe stop did not finish"), std::string::npos) << r.fault;
 }
 
-class StopAfter final : public RunObserver {
+class StopAfter final : public RunObserver, public RowSink {
  public:
   explicit StopAfter(std::size_t rows) : rows_(rows) {}
-  void on_row(const SignalRow&) override { ++seen_; }
+  void on_row(const RowView&) override { ++seen_; }
   bool stop_requested() override { return seen_ >= rows_; }
 
  private:
@@ -168,6 +194,8 @@ TEST(Executive, StopRequestFromTheNonRtSideEndsInSafeStop) {
   CountingTask task;
   Executive exec(stepped(1e6), {&task});  // would run for ~11 days of sim time
   StopAfter observer(100);
+  exec.configure();
+  exec.add_row_sink("counter", observer);
   const RunResult r = exec.run(observer);
   EXPECT_EQ(r.state, State::kStopped);
   EXPECT_EQ(task.stopping_steps_, 3);
@@ -175,12 +203,29 @@ TEST(Executive, StopRequestFromTheNonRtSideEndsInSafeStop) {
   EXPECT_LT(task.steps_, 100'000'000u);
 }
 
+TEST(Executive, StopRequestLongAfterTheStartStillGetsTheWholeSafeStop) {
+  // The safe-stop timeout counts from the stop, not from the start of the run: a stop requested
+  // after 5 s of running (well past safe_stop_timeout_s = 2 s) ends in kStopped, with the task's
+  // 3 stopping cycles, not in a timeout fault.
+  CountingTask task;
+  Executive exec(stepped(1e6), {&task});
+  StopAfter observer(5000);
+  exec.configure();
+  exec.add_row_sink("counter", observer);
+  const RunResult r = exec.run(observer);
+  EXPECT_EQ(r.state, State::kStopped) << r.fault;
+  EXPECT_EQ(task.stopping_steps_, 3);
+  EXPECT_GE(task.steps_, 5000u);
+}
+
 TEST(Executive, SteppedRunsAreDeterministic) {
   auto run_once = [] {
     CountingTask task;
     Executive exec(stepped(0.5), {&task});
     RowCollector rows;
-    (void)exec.run(rows);
+    rows.attach(exec);
+    RunObserver quiet;
+    (void)exec.run(quiet);
     return rows.rows;
   };
   const auto a = run_once();
@@ -188,7 +233,9 @@ TEST(Executive, SteppedRunsAreDeterministic) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].cycle, b[i].cycle);
-    ASSERT_EQ(std::memcmp(a[i].values, b[i].values, sizeof(a[i].values)), 0) << "row " << i;
+    ASSERT_EQ(a[i].values.size(), 2u);
+    ASSERT_EQ(std::memcmp(a[i].values.data(), b[i].values.data(), 2 * sizeof(double)), 0)
+        << "row " << i;
   }
 }
 
@@ -202,11 +249,23 @@ TEST(Executive, RealtimeClockRunsAtThePeriod) {
   c.rt.priority = 0;
   Executive exec(c, {&task});
   RunObserver quiet;
+  const auto wall_start = std::chrono::steady_clock::now();
   const RunResult r = exec.run(quiet);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   EXPECT_EQ(r.state, State::kStopped);
-  // 50 slots; with skip some may be passed over on a loaded machine, never run twice.
-  EXPECT_LE(task.steps_ + exec.stats().missed_slots.load(), 50u);
+  EXPECT_EQ(task.clock_, ClockKind::kRealtime);
+  // 50 running slots (0..49): the run ends at the first cycle whose slot is >= 49, so however
+  // many slots a loaded machine skips, no more than 50 steps run, and no slot runs twice.
+  EXPECT_GE(task.steps_, 1u);
+  EXPECT_LE(task.steps_, 50u);
+  EXPECT_EQ(task.non_increasing_, 0u);
+  EXPECT_GE(task.last_cycle_, 49u + 3u - 1u);  // and then 3 stopping cycles
   EXPECT_EQ(exec.stats().wakeup_latency.count(), r.cycles);
+  // The clock really sleeps: slot k runs at or after origin + k periods (absolute
+  // clock_nanosleep never wakes early) and the origin lies after run() was called, so the wall
+  // time is at least last_cycle periods. A lower bound only: 1 us for the two clock reads.
+  EXPECT_GE(wall_s, static_cast<double>(task.last_cycle_) * 1e-3 - 1e-6);
 }
 
 TEST(Executive, ConfigureErrorNamesTheTask) {
