@@ -62,6 +62,8 @@ TEST(DemoScenario, WritesSummaryAndLog) {
   EXPECT_THAT(text.str(), HasSubstr("\"state\": \"stopped\""));
   EXPECT_THAT(text.str(), HasSubstr("\"metrics\": {"));
   EXPECT_THAT(text.str(), HasSubstr("\"tracking_rms_m\""));
+  EXPECT_THAT(text.str(), HasSubstr("\"rows_lost\": 0,"));  // the total, a contract
+  EXPECT_THAT(text.str(), HasSubstr("\"rows_lost_per_consumer\": {\"csv\": 0}"));
   std::ifstream log(options.out_dir + "/log.csv");
   std::string header;
   std::getline(log, header);
