@@ -62,9 +62,16 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
     m->teleop = config::read_teleop(t, doc, period_s);
     t.done();
   }
+  OperatorSource operator_source = OperatorSource::kScript;
   {
+    // source: script (master_force_N, the default) or input (the executive's "operator" input
+    // slot, written from outside: then no script is read).
     config::Map o = root.map("operator");
-    m->script = config::read_operator(o);
+    if (o.choice_or("source", "script", {"script", "input"}) == "input") {
+      operator_source = OperatorSource::kInput;
+    } else {
+      m->script = config::read_operator(o);
+    }
     o.done();
   }
   if (auto r = root.map_if("slave_rig")) {
@@ -88,7 +95,7 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
   const Eigen::Vector3d payload_home_m = Eigen::Vector3d::Zero();
   const control::Pose6 table_home = control::Pose6::Zero();
   TeleopChannels& channels = m->channels;
-  out.tasks.push_back(std::make_unique<EarthTask>(m->script, m->earth, channels));
+  out.tasks.push_back(std::make_unique<EarthTask>(m->script, m->earth, channels, operator_source));
   out.tasks.push_back(std::make_unique<UplinkTask>(m->teleop.delay_s, channels));
   out.tasks.push_back(std::make_unique<SlaveLawTask>(m->teleop.slave_law, channels));
   out.tasks.push_back(std::make_unique<HilPayloadTask>(m->payload, channels, m->payload_channel));

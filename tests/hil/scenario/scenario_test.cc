@@ -62,6 +62,8 @@ TEST(DemoScenario, WritesSummaryAndLog) {
   EXPECT_THAT(text.str(), HasSubstr("\"state\": \"stopped\""));
   EXPECT_THAT(text.str(), HasSubstr("\"metrics\": {"));
   EXPECT_THAT(text.str(), HasSubstr("\"tracking_rms_m\""));
+  EXPECT_THAT(text.str(), HasSubstr("\"rows_lost\": 0,"));  // the total, a contract
+  EXPECT_THAT(text.str(), HasSubstr("\"rows_lost_per_consumer\": {\"csv\": 0}"));
   std::ifstream log(options.out_dir + "/log.csv");
   std::string header;
   std::getline(log, header);
@@ -80,7 +82,11 @@ TEST(DemoScenario, TwoSteppedRunsGiveIdenticalLogs) {
   const auto b = once();
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof(rt::SignalRow)), 0) << "row " << i;
+    ASSERT_EQ(a[i].cycle, b[i].cycle);
+    ASSERT_EQ(a[i].values.size(), b[i].values.size());
+    ASSERT_EQ(
+        std::memcmp(a[i].values.data(), b[i].values.data(), a[i].values.size() * sizeof(double)), 0)
+        << "row " << i;
   }
 }
 
