@@ -25,7 +25,6 @@ TableCommandTask::TableCommandTask(const control::PayloadModel& payload,
       table_home_in_rig_(table_home_in_rig) {}
 
 void TableCommandTask::configure(rt::TaskSetup& setup) {
-  control::validate(model_);
   prediction_m_ = setup.signals.add("table_cmd_lead_m");
 }
 

@@ -30,8 +30,6 @@ void write3(const Slots& slots, const V& v) noexcept {
 
 // ---------------------------------------------------------------------------------- earth
 void EarthTask::configure(rt::TaskSetup& setup) {
-  if (source_ == OperatorSource::kScript) control::validate(script_);
-  control::validate(model_);
   control::reset(channels_.earth, Pose6::Zero());
   channels_.master_force_W_N.setZero();
   script_data_ = {};
@@ -112,7 +110,6 @@ rt::Status DownlinkTask::step(const rt::CycleTime&) noexcept {
 
 // ----------------------------------------------------------------------------- orbit
 void SlaveLawTask::configure(rt::TaskSetup& setup) {
-  control::validate(model_);
   control::reset(data_);
   add3(setup, "v_s_r", "mps", v_r_);
   add3(setup, "v_s_c", "mps", v_c_);
@@ -137,7 +134,6 @@ rt::Status SlaveLawTask::step(const rt::CycleTime&) noexcept {
 
 // ------------------------------------------------------------------------- HIL payload
 void HilPayloadTask::configure(rt::TaskSetup& setup) {
-  control::validate(model_);
   dt_s_ = setup.period_s;
   payload_channel_.state = control::PayloadState{};
   payload_channel_.applied_wrench = control::Wrench{};
