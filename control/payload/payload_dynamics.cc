@@ -44,39 +44,38 @@ std::string matrix_text(const Eigen::Matrix3d& m) {
 
 }  // namespace
 
+std::string inertia_problem(const Eigen::Matrix3d& inertia) {
+  if (!inertia.allFinite()) return "expected finite entries, got " + matrix_text(inertia);
+  // Symmetric to a relative 1e-9 of its largest entry (YAML round-off is far below that).
+  const double scale = inertia.cwiseAbs().maxCoeff();
+  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
+    return "expected a symmetric matrix, got " + matrix_text(inertia);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
+  const Eigen::Vector3d moments = eigen.eigenvalues();  // ascending
+  std::ostringstream out;
+  if (!(moments(0) > 0.0)) {
+    out << "expected a positive definite matrix, got " << matrix_text(inertia)
+        << " (smallest principal moment " << moments(0) << " kg*m^2)";
+    return out.str();
+  }
+  // A real body has I1 + I2 >= I3 for its principal moments (equality: a flat lamina).
+  if (moments(0) + moments(1) < moments(2) * (1.0 - 1e-9)) {
+    out << "principal moments " << moments(0) << ", " << moments(1) << ", " << moments(2)
+        << " kg*m^2 violate the triangle inequality I1 + I2 >= I3 (no real body has them)";
+    return out.str();
+  }
+  return {};
+}
+
 void validate(const PayloadModel& model) {
   if (!(std::isfinite(model.mass_kg) && model.mass_kg > 0.0)) {
     std::ostringstream out;
     out << "mass_kg: expected a positive number, got " << model.mass_kg;
     throw std::invalid_argument(out.str());
   }
-  const Eigen::Matrix3d& inertia = model.inertia_B_kgm2;
-  if (!inertia.allFinite()) {
-    throw std::invalid_argument("inertia_B_kgm2: expected finite entries, got " +
-                                matrix_text(inertia));
-  }
-  // Symmetric to a relative 1e-9 of its largest entry (YAML round-off is far below that).
-  const double scale = inertia.cwiseAbs().maxCoeff();
-  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
-    throw std::invalid_argument("inertia_B_kgm2: expected a symmetric matrix, got " +
-                                matrix_text(inertia));
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
-  const Eigen::Vector3d moments = eigen.eigenvalues();  // ascending
-  if (!(moments(0) > 0.0)) {
-    std::ostringstream out;
-    out << "inertia_B_kgm2: expected a positive definite matrix, got " << matrix_text(inertia)
-        << " (smallest principal moment " << moments(0) << " kg*m^2)";
-    throw std::invalid_argument(out.str());
-  }
-  // A real body has I1 + I2 >= I3 for its principal moments (equality: a flat lamina).
-  if (moments(0) + moments(1) < moments(2) * (1.0 - 1e-9)) {
-    std::ostringstream out;
-    out << "inertia_B_kgm2: principal moments " << moments(0) << ", " << moments(1) << ", "
-        << moments(2) << " kg*m^2 violate the triangle inequality I1 + I2 >= I3 (no real body "
-        << "has them)";
-    throw std::invalid_argument(out.str());
-  }
+  const std::string problem = inertia_problem(model.inertia_B_kgm2);
+  if (!problem.empty()) throw std::invalid_argument("inertia_B_kgm2: " + problem);
 }
 
 void step_payload(const PayloadModel& model, PayloadState& state, const Wrench& wrench,

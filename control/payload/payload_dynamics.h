@@ -22,6 +22,7 @@
 //                a free body scale with dt^4; q is renormalised after the step.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 
 #include "control/math/vector6.h"
 
@@ -48,6 +49,11 @@ struct Wrench {  // applied at the COM, world frame
 // symmetric positive definite or violates the triangle inequality of principal moments, naming
 // the field ("mass_kg", "inertia_B_kgm2") and the value found.
 void validate(const PayloadModel& model);
+
+// Why `inertia` [kg*m^2] cannot be a rigid body's inertia about its COM (not finite, not
+// symmetric, not positive definite, or breaking the triangle inequality), or "" if it can. The
+// one check behind validate() and hil/config's payload reader.
+[[nodiscard]] std::string inertia_problem(const Eigen::Matrix3d& inertia);
 
 // One fixed step of the Newton-Euler equations (see the integrator note above). RT-safe:
 // no allocation. The model must have passed validate().

@@ -15,34 +15,6 @@ struct PayloadKeys {
   bool inertia_given = false;
 };
 
-std::string matrix_text(const Eigen::Matrix3d& m) {
-  std::ostringstream out;
-  out << "[[" << m(0, 0) << ", " << m(0, 1) << ", " << m(0, 2) << "], [" << m(1, 0) << ", "
-      << m(1, 1) << ", " << m(1, 2) << "], [" << m(2, 0) << ", " << m(2, 1) << ", " << m(2, 2)
-      << "]]";
-  return out.str();
-}
-
-// The checks of control::validate(PayloadModel), made here so the error points at the key.
-bool check_inertia(const Eigen::Matrix3d& inertia, const Where& at) {
-  // Symmetric to a relative 1e-9 of its largest entry (YAML round-off is far below that).
-  const double scale = inertia.cwiseAbs().maxCoeff();
-  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
-    at.error("expected a symmetric matrix, got " + matrix_text(inertia));
-    return false;
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
-  const double smallest = eigen.eigenvalues()(0);  // ascending
-  if (!(smallest > 0.0)) {
-    std::ostringstream out;
-    out << "expected a positive definite matrix, got " << matrix_text(inertia)
-        << " (smallest principal moment " << smallest << " kg*m^2)";
-    at.error(out.str());
-    return false;
-  }
-  return true;
-}
-
 void read_payload_keys(Map& map, const Document&, PayloadKeys& keys) {
   (void)map.string_or("name", "");
   if (map.has("mass_kg")) {
@@ -65,7 +37,13 @@ void read_payload_keys(Map& map, const Document&, PayloadKeys& keys) {
                std::to_string(v.size()));
     return;
   }
-  if (check_inertia(inertia, map.where("inertia_kgm2"))) keys.model.inertia_B_kgm2 = inertia;
+  // The model's own check, reported at the key.
+  const std::string problem = control::inertia_problem(inertia);
+  if (problem.empty()) {
+    keys.model.inertia_B_kgm2 = inertia;
+  } else {
+    map.where("inertia_kgm2").error(problem);
+  }
 }
 
 }  // namespace

@@ -62,6 +62,12 @@ TEST(PayloadReader, ANonPhysicalInertiaIsOneErrorAtTheInertia) {
       payload_errors("skew.yaml", "mass_kg: 500\ninertia_kgm2: [1, 0.5, 0, 0, 1, 0, 0, 0, 1]\n");
   ASSERT_EQ(skew.size(), 1u);
   EXPECT_THAT(skew[0], HasSubstr("/skew.yaml:2:15: inertia_kgm2: expected a symmetric matrix"));
+  // The reader applies the model's own check (control::inertia_problem), so a tensor that
+  // validate() refuses (here 1 + 1 < 3: no real body) is refused here too, at the key.
+  const auto triangle = payload_errors("tri.yaml", "mass_kg: 500\ninertia_kgm2: [1, 1, 3]\n");
+  ASSERT_EQ(triangle.size(), 1u);
+  EXPECT_THAT(triangle[0], HasSubstr("/tri.yaml:2:15: inertia_kgm2: principal moments 1, 1, 3 "
+                                     "kg*m^2 violate the triangle inequality"));
 }
 
 TEST(PayloadReader, MissingKeysAreReportedOnceEach) {
