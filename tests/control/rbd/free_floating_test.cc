@@ -28,7 +28,7 @@ class RbdFreeFloating : public ModelTest {
  protected:
   void SetUp() override {
     ModelTest::SetUp();
-    if (IsSkipped()) return;
+    if (IsSkipped() || HasFatalFailure()) return;
     frames_ = end_frames(model_);
     // Thesis scale: 500-4000 kg at the ends of the limbs.
     for (std::size_t k = 0; k < frames_.size(); ++k) {

@@ -3,7 +3,10 @@
 // finite-difference helpers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -48,27 +51,69 @@ inline std::vector<std::string> ode_model_paths() {
           robot_urdf("hrp2"),    robot_urdf("hrp2a")};
 }
 
-// Every model the rbd oracles run on: the above, and bodies only rbd accepts (a massless link
-// between two joints, a body of point masses).
-inline std::vector<std::string> all_model_paths() {
-  std::vector<std::string> paths = ode_model_paths();
-  paths.push_back(test_urdf("point_masses"));
+// A user's own robots: MOTH_EXTRA_URDFS="/path/a.urdf:/path/b.urdf|regularize" appends those
+// files (each optionally with the "|regularize" suffix above) to the models every rbd oracle
+// runs on, so a new robot can be checked without editing the tests. Empty entries are ignored.
+constexpr const char* kExtraUrdfsVariable = "MOTH_EXTRA_URDFS";
+
+inline std::vector<std::string> extra_model_paths() {
+  std::vector<std::string> paths;
+  const char* value = std::getenv(kExtraUrdfsVariable);
+  if (value == nullptr) return paths;
+  const std::string list(value);
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t end = std::min(list.find(':', begin), list.size());
+    if (end > begin) paths.push_back(list.substr(begin, end - begin));
+    begin = end + 1;
+  }
   return paths;
 }
 
+inline bool is_extra_model(const std::string& param) {
+  for (const std::string& extra : extra_model_paths()) {
+    if (extra == param) return true;
+  }
+  return false;
+}
+
+// Every model the rbd oracles run on: the above, models only rbd accepts (a massless link
+// between two joints and a body of point masses; ros_extras, whose mesh collision the ODE plant
+// refuses), and the files of MOTH_EXTRA_URDFS.
+inline std::vector<std::string> all_model_paths() {
+  std::vector<std::string> paths = ode_model_paths();
+  paths.push_back(test_urdf("point_masses"));
+  paths.push_back(test_urdf("ros_extras"));
+  for (const std::string& extra : extra_model_paths()) paths.push_back(extra);
+  return paths;
+}
+
+// gtest names allow [A-Za-z0-9_] only: a user's "ur5-robot.urdf" becomes "extra_ur5_robot", and
+// the prefix keeps it apart from a fixture of the same stem. Two extras with the same stem get
+// their position appended.
 inline std::string model_label(const ::testing::TestParamInfo<std::string>& info) {
-  const std::string stem = std::filesystem::path(model_file(info.param)).stem().string();
+  std::string stem = std::filesystem::path(model_file(info.param)).stem().string();
+  if (is_extra_model(info.param)) {
+    for (char& c : stem) {
+      if (std::isalnum(static_cast<unsigned char>(c)) == 0) c = '_';
+    }
+    stem = "extra_" + stem + "_" + std::to_string(info.index);
+  }
   return model_options(info.param).massless_joints == MasslessJoints::kRegularize
              ? stem + "_regularize"
              : stem;
 }
 
-// Loads the parameter's model, or skips when a humanoid file is not there.
+// Loads the parameter's model, or skips when a humanoid file of config/robots/ is not there. A
+// file the user named in MOTH_EXTRA_URDFS must be there: its absence fails the test.
 class ModelTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     const std::string file = model_file(GetParam());
     if (!std::filesystem::exists(file)) {
+      if (is_extra_model(GetParam())) {
+        FAIL() << file << " (from " << kExtraUrdfsVariable << ") does not exist";
+      }
       GTEST_SKIP() << file << " is absent (config/robots/ is authored separately)";
     }
     model_ = load_urdf_file(file, model_options(GetParam()));

@@ -1,6 +1,7 @@
 // The URDF features of public humanoid files, on hand-written fixtures: point masses, massless
 // finger chains (locked, regularised or refused), mimic joints (locked or independent) and
-// non-unit axes. Their dynamics go through the oracles of the other tests too.
+// non-unit axes, and the ROS-only parts of a description (ros_extras). Their dynamics go
+// through the oracles of the other tests too.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -144,6 +145,45 @@ TEST(RbdUrdfFeatures, MasslessIntermediateLinkAndPointMassBody) {
   EXPECT_LT(std::abs(moments(0)), 1e-15);
   EXPECT_GT(moments(1), 0.0);
   EXPECT_NEAR(model.mass_kg, 2.0 + 0.1 + 0.8, 1e-15);
+}
+
+// What a ROS description carries besides dynamics (meshes, <gazebo>, <transmission>, top-level
+// <sensor>, a massless root link, dont_collapse, "E" exponents) is ignored; a chain of mimic
+// joints is locked joint by joint, each at its offset.
+TEST(RbdUrdfFeatures, RosExtrasAreIgnoredAndAMimicChainIsLocked) {
+  const Model model = load_urdf_file(test_urdf("ros_extras"));
+  EXPECT_THAT(model.joint_name, ElementsAre("grip", "hip"));  // siblings by name
+  EXPECT_TRUE(model.warnings.empty());
+  EXPECT_EQ(model.frames.size(), 7u);
+  ASSERT_EQ(model.locked_joints.size(), 2u);
+  EXPECT_EQ(model.locked_joints[0].name, "finger_prox_joint");
+  EXPECT_DOUBLE_EQ(model.locked_joints[0].multiplier, 2.0);
+  EXPECT_DOUBLE_EQ(model.locked_joints[0].position, 0.0);
+  const LockedJoint& dist = locked(model, "finger_dist_joint");
+  EXPECT_EQ(dist.reason, LockReason::kMimic);
+  EXPECT_EQ(dist.master, "grip");
+  EXPECT_DOUBLE_EQ(dist.multiplier, -2.0);
+  EXPECT_DOUBLE_EQ(dist.position, 0.1);
+  EXPECT_NEAR(model.mass_kg, 5.0 + 2.0 + 0.3 + 0.05 + 0.03, 1e-14);
+  // The massless root and the pelvis are one body: the pelvis' 5 kg at z = 0.05 m,
+  // I_O = I_C + m (c.c 1 - c c^T) = diag(0.05 + 0.0125, 0.04 + 0.0125, 0.03).
+  EXPECT_EQ(frame(model, "pelvis").body, 0);
+  EXPECT_DOUBLE_EQ(model.inertia[0].mass, 5.0);
+  EXPECT_LT(
+      (model.inertia[0].I_O - Vector3(0.0625, 0.0525, 0.03).asDiagonal().toDenseMatrix()).norm(),
+      kExact);
+  // "2.5E-02" and "4E-03" about the thigh's COM at z = -0.15 m: ixx 0.025 + 2 x 0.0225.
+  const int thigh = frame(model, "thigh").body;
+  EXPECT_LT((model.inertia[static_cast<std::size_t>(thigh)].I_O -
+             Vector3(0.07, 0.07, 0.004).asDiagonal().toDenseMatrix())
+                .norm(),
+            kExact);
+  EXPECT_EQ(frame(model, "thigh_marker").body, thigh);
+  // The locked chain: finger_dist 0.09 m below the grip body's origin, turned by its offset.
+  const Frame& tip = frame(model, "finger_dist");
+  EXPECT_EQ(tip.body, frame(model, "grip_base").body);
+  EXPECT_LT((tip.placement.p - Vector3(0, 0, -0.09)).norm(), kExact);
+  EXPECT_LT((tip.placement.R - axis_rotation(Vector3::UnitX(), 0.1)).norm(), kExact);
 }
 
 TEST(RbdUrdfFeatures, OptionNamesParse) {

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "rbd_test_util.h"
 
 namespace moth::control::rbd::testing {
@@ -249,6 +251,27 @@ TEST(RbdUrdfLoaderErrors, UnreadableAndMalformedFiles) {
     ADD_FAILURE() << "a revolute joint without <limit> loaded";
   } catch (const UrdfError& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr("no_limit.urdf"), HasSubstr("urdfdom")));
+  }
+}
+
+// MOTH_EXTRA_URDFS: colon-separated, empty entries dropped, the "|regularize" suffix kept with
+// its path; an extra's test name is made of gtest's allowed characters and its position.
+TEST(RbdTestModels, ExtraUrdfsAreSplitOnColonsAndNamedSafely) {
+  const char* before = std::getenv(kExtraUrdfsVariable);
+  const std::string saved = before != nullptr ? before : "";
+  ASSERT_EQ(setenv(kExtraUrdfsVariable, ":/a/x.urdf::/b/ur5-robot.urdf|regularize:", 1), 0);
+  EXPECT_THAT(extra_model_paths(),
+              ::testing::ElementsAre("/a/x.urdf", "/b/ur5-robot.urdf|regularize"));
+  EXPECT_TRUE(is_extra_model("/a/x.urdf"));
+  EXPECT_FALSE(is_extra_model(test_urdf("hand")));
+  const ::testing::TestParamInfo<std::string> extra("/b/ur5-robot.urdf|regularize", 11);
+  EXPECT_EQ(model_label(extra), "extra_ur5_robot_11_regularize");
+  const ::testing::TestParamInfo<std::string> fixture(test_urdf("hand"), 4);
+  EXPECT_EQ(model_label(fixture), "hand");
+  if (before != nullptr) {
+    setenv(kExtraUrdfsVariable, saved.c_str(), 1);
+  } else {
+    unsetenv(kExtraUrdfsVariable);
   }
 }
 
