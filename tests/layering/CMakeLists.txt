@@ -10,3 +10,5 @@ set_tests_properties(layering_check_fails_on_fixture PROPERTIES LABELS unit WILL
 moth_add_test(layering_rules_test SOURCES layer_rules_test.cc layer_rules.cc LABELS unit)
 target_compile_definitions(layering_rules_test
                            PRIVATE MOTH_LAYERING_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixture")
+# check_layers is a plain program (not a moth_add_test), so the per-label target needs it named.
+add_dependencies(moth_tests_unit check_layers)
