@@ -20,6 +20,15 @@
 #include "moth_msgs/msg/ExecutiveState.h"
 #include "wrench_stamped_bytes.h"
 
+#if defined(__SANITIZE_THREAD__)
+// libddsc is not built with TSan: its threads (recv, tev, gc, dq.builtins) hand buffers to each
+// other through atomics and fences TSan does not see, so it reports races between two Cyclone
+// threads, inside libddsc only (buffer reuse after recvmsg, a free after sendmsg). Those reports
+// say nothing about moth; a race between moth's code and Cyclone's threads would also be hidden,
+// which TSan could not judge reliably anyway without an instrumented libddsc.
+extern "C" const char* __tsan_default_suppressions() { return "race:libddsc.so\n"; }
+#endif
+
 namespace moth::hil::dds {
 namespace {
 
