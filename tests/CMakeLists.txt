@@ -9,9 +9,17 @@ include(GoogleTest)
 add_library(moth_test_alloc_check OBJECT common/alloc_hook_check.cc)
 target_link_libraries(moth_test_alloc_check PRIVATE moth_rt_core GTest::gtest)
 
-# moth_add_test(NAME SOURCES a.cc b.cc LIBS moth_control LABELS unit [TIMEOUT s])
+# The tests labelled vcan need real SocketCAN (tools/vcan-run boots a User-Mode Linux kernel
+# for them). They are built always, and registered with ctest only when this is ON: UML 6.1
+# does not boot on hosts whose CPUs have AMX ("ptrace set fp regs failed, errno = 14": the
+# host's xsave state is larger than UML's buffer), and this project's CI hosts are such.
+option(MOTH_VCAN_TESTS "Register the vcan-labelled tests (need tools/vcan-run or a host with vcan)"
+       OFF)
+
+# moth_add_test(NAME SOURCES a.cc b.cc LIBS moth_control LABELS unit [TIMEOUT s] [BUILD_ONLY])
+#   BUILD_ONLY: build the program but do not register its tests with ctest.
 function(moth_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "BUILD_ONLY" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
@@ -28,6 +36,9 @@ function(moth_add_test name)
     endif()
     add_dependencies(moth_tests_${_label} ${name})
   endforeach()
+  if(ARG_BUILD_ONLY)
+    return()
+  endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
     PROPERTIES TIMEOUT ${ARG_TIMEOUT}

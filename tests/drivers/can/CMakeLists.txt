@@ -3,5 +3,11 @@ moth_add_test(drivers_can_test
                       socketcan_host_test.cc
               LIBS moth_drivers_can LABELS unit)
 # Needs real SocketCAN with vcan0..vcan3: tools/vcan-run -n 4 -- ctest -L vcan (tools/test).
+# Registered only with -DMOTH_VCAN_TESTS=ON (tests/CMakeLists.txt says why); not yet run anywhere.
+if(MOTH_VCAN_TESTS)
+  set(_vcan_registration "")
+else()
+  set(_vcan_registration BUILD_ONLY)
+endif()
 moth_add_test(drivers_can_vcan_test SOURCES socketcan_vcan_test.cc LIBS moth_drivers_can
-              LABELS vcan)
+              LABELS vcan ${_vcan_registration})
