@@ -66,6 +66,10 @@ class RunWatcher final : public rt::RunObserver {
     if (!options_.show_progress) return;
     const double rtf = p.wall_time_s > 0 ? p.sim_time_s / p.wall_time_s : 0.0;
     const bool final_line = rt::is_terminal(p.state);
+    // The executive reports a terminal state from its loop and once more after the join: one
+    // final line is enough.
+    if (final_printed_) return;
+    final_printed_ = final_line;
     // On a terminal: one line rewritten in place. In a log (CI): a line every 10 % of the run.
     if (tty_) {
       std::fprintf(stderr, "\r  sim %8.3f / %.3f s   wall %7.2f s   real-time factor %7.2fx   %-9s",
@@ -89,6 +93,7 @@ class RunWatcher final : public rt::RunObserver {
  private:
   const RunOptions& options_;
   bool tty_ = false;
+  bool final_printed_ = false;
   int last_decile_ = -1;
 };
 
