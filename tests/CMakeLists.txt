@@ -9,12 +9,11 @@ include(GoogleTest)
 add_library(moth_test_alloc_check OBJECT common/alloc_hook_check.cc)
 target_link_libraries(moth_test_alloc_check PRIVATE moth_rt_core GTest::gtest)
 
-# The tests labelled vcan need real SocketCAN (tools/vcan-run boots a User-Mode Linux kernel
-# for them). They are built always, and registered with ctest only when this is ON: UML 6.1
-# does not boot on hosts whose CPUs have AMX ("ptrace set fp regs failed, errno = 14": the
-# host's xsave state is larger than UML's buffer), and this project's CI hosts are such.
+# The tests labelled vcan need real SocketCAN: tools/test runs them inside tools/vcan-run (User-
+# Mode Linux, or QEMU where UML cannot boot, as on hosts whose CPUs have AMX). OFF builds them
+# without registering them (a machine that can run neither VM).
 option(MOTH_VCAN_TESTS "Register the vcan-labelled tests (need tools/vcan-run or a host with vcan)"
-       OFF)
+       ON)
 
 # moth_add_test(NAME SOURCES a.cc b.cc LIBS moth_control LABELS unit [TIMEOUT s] [BUILD_ONLY])
 #   BUILD_ONLY: build the program but do not register its tests with ctest.

@@ -3,7 +3,7 @@ moth_add_test(drivers_can_test
                       socketcan_host_test.cc
               LIBS moth_drivers_can LABELS unit)
 # Needs real SocketCAN with vcan0..vcan3: tools/vcan-run -n 4 -- ctest -L vcan (tools/test).
-# Registered only with -DMOTH_VCAN_TESTS=ON (tests/CMakeLists.txt says why); not yet run anywhere.
+# Registered unless -DMOTH_VCAN_TESTS=OFF (tests/CMakeLists.txt).
 if(MOTH_VCAN_TESTS)
   set(_vcan_registration "")
 else()

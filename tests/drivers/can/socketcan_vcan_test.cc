@@ -148,7 +148,20 @@ TEST(SocketCanVcan, FloodIsCountedNeverSilent) {
     EXPECT_GT(sent.send_queue_full, 0u);
   }
 
-  const std::vector<CanFrame> got = drain(receiver);
+  std::vector<CanFrame> got = drain(receiver);
+  // SO_RXQ_OVFL reports the socket's drop count with the next frame it queues, so drops after
+  // the last queued frame are not visible yet: one more frame, sent once the receiver has room,
+  // carries the count of everything dropped before it.
+  const IoResult last = sender.send(std::array{data_frame(0x7ff, 1)});
+  ASSERT_EQ(last.count, 1u);
+  attempted += 1;
+  queued += 1;
+  const std::vector<CanFrame> tail = drain(receiver);
+  got.insert(got.end(), tail.begin(), tail.end());
+  ASSERT_FALSE(tail.empty());
+  EXPECT_EQ(tail.back().id, 0x7ffu);
+  EXPECT_EQ(sent.frames_sent, queued);
+  EXPECT_EQ(sent.frames_sent + sent.send_dropped, attempted);
   const TransportCounters& received = receiver.counters();
   EXPECT_EQ(received.frames_received, got.size());
   // Every frame the kernel took reached the receiver or is in its drop count; the tiny receive
