@@ -5,18 +5,13 @@
 
 #include <array>
 
+#include "can_test_util.h"
 #include "rt/core/alloc_guard.h"
 
 namespace moth::drivers::can {
 namespace {
 
-CanFrame data_frame(std::uint32_t id, std::uint8_t len, std::uint8_t first_byte = 0) {
-  CanFrame frame;
-  frame.id = id;
-  frame.len = len;
-  for (std::uint8_t i = 0; i < len; ++i) frame.data[i] = static_cast<std::uint8_t>(first_byte + i);
-  return frame;
-}
+using test::data_frame;
 
 // Reads what the endpoint holds (at most 16 frames here).
 std::vector<CanFrame> drain(Transport& endpoint) {

@@ -7,10 +7,13 @@
 #include <chrono>
 #include <vector>
 
+#include "can_test_util.h"
 #include "drivers/can/socketcan_transport.h"
 
 namespace moth::drivers::can {
 namespace {
+
+using test::data_frame;
 
 std::int64_t realtime_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -22,14 +25,6 @@ SocketCanOptions on(const char* interface) {
   SocketCanOptions options;
   options.interface = interface;
   return options;
-}
-
-CanFrame data_frame(std::uint32_t id, std::uint8_t len, std::uint8_t first_byte = 0) {
-  CanFrame frame;
-  frame.id = id;
-  frame.len = len;
-  for (std::uint8_t i = 0; i < len; ++i) frame.data[i] = static_cast<std::uint8_t>(first_byte + i);
-  return frame;
 }
 
 std::vector<CanFrame> drain(Transport& transport) {

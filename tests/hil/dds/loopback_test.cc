@@ -76,6 +76,22 @@ class DdsLoopback : public ::testing::Test {
     return dds_create_topic(participant, &type, dds_topic_name(ros_name).c_str(), nullptr, nullptr);
   }
   // Waits until the writer has matched `readers` readers.
+  // A state-stream writer and reader of /moth/hil/wrench on the two participants, matched.
+  void wrench_pair(dds_entity_t& writer, dds_entity_t& reader) {
+    const UniqueQos qos(state_stream_qos());
+    writer = dds_create_writer(
+        publisher_,
+        topic(publisher_, geometry_msgs_msg_dds__WrenchStamped__desc, "/moth/hil/wrench"),
+        qos.get(), nullptr);
+    reader = dds_create_reader(
+        subscriber_,
+        topic(subscriber_, geometry_msgs_msg_dds__WrenchStamped__desc, "/moth/hil/wrench"),
+        qos.get(), nullptr);
+    ASSERT_GT(writer, 0) << dds_strretcode(writer);
+    ASSERT_GT(reader, 0) << dds_strretcode(reader);
+    ASSERT_TRUE(matched(writer, 1));
+  }
+
   static bool matched(dds_entity_t writer, uint32_t readers) {
     return wait_until([&] {
       dds_publication_matched_status_t status{};
@@ -181,17 +197,9 @@ bool write_until_received(dds_entity_t writer, const void* sample, Take take) {
 }
 
 TEST_F(DdsLoopback, WrenchStampedRoundTrips) {
-  const UniqueQos qos(state_stream_qos());
-  const dds_entity_t writer = dds_create_writer(
-      publisher_, topic(publisher_, geometry_msgs_msg_dds__WrenchStamped__desc, "/moth/hil/wrench"),
-      qos.get(), nullptr);
-  const dds_entity_t reader = dds_create_reader(
-      subscriber_,
-      topic(subscriber_, geometry_msgs_msg_dds__WrenchStamped__desc, "/moth/hil/wrench"), qos.get(),
-      nullptr);
-  ASSERT_GT(writer, 0) << dds_strretcode(writer);
-  ASSERT_GT(reader, 0) << dds_strretcode(reader);
-  ASSERT_TRUE(matched(writer, 1));
+  dds_entity_t writer = 0;
+  dds_entity_t reader = 0;
+  ASSERT_NO_FATAL_FAILURE(wrench_pair(writer, reader));
 
   const auto sent = test::sample_wrench_stamped();
   geometry_msgs_msg_dds__WrenchStamped_ got{};
@@ -224,17 +232,9 @@ TEST_F(DdsLoopback, WrenchStampedRoundTrips) {
 // The serialised form the reader holds (dds_takecdr: no deserialisation) is the encapsulation
 // header followed by the hand-computed XCDR1 body: the bytes a non-Cyclone ROS 2 node parses.
 TEST_F(DdsLoopback, ReceivedBytesAreEncapsulatedXcdr1) {
-  const UniqueQos qos(state_stream_qos());
-  const dds_entity_t writer = dds_create_writer(
-      publisher_, topic(publisher_, geometry_msgs_msg_dds__WrenchStamped__desc, "/moth/hil/wrench"),
-      qos.get(), nullptr);
-  const dds_entity_t reader = dds_create_reader(
-      subscriber_,
-      topic(subscriber_, geometry_msgs_msg_dds__WrenchStamped__desc, "/moth/hil/wrench"), qos.get(),
-      nullptr);
-  ASSERT_GT(writer, 0) << dds_strretcode(writer);
-  ASSERT_GT(reader, 0) << dds_strretcode(reader);
-  ASSERT_TRUE(matched(writer, 1));
+  dds_entity_t writer = 0;
+  dds_entity_t reader = 0;
+  ASSERT_NO_FATAL_FAILURE(wrench_pair(writer, reader));
 
   const auto sent = test::sample_wrench_stamped();
   std::vector<uint8_t> bytes;
