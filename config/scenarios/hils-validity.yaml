@@ -26,3 +26,4 @@ operator:
     - [1.0, 1.4]
 metrics:
   momentum_window_s: [1.0, 40.0]   # from the step to the end of the run
+rig: {file: ../rig/space-rig.yaml}   # the CAN layout; back-end simulated (default) or can (--can)

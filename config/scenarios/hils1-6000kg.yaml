@@ -24,3 +24,4 @@ operator:
     - [1.0, 1.4]
     - [21.0, 1.4]
     - [21.0, 0.0]
+rig: {file: ../rig/space-rig.yaml}   # the CAN layout; back-end simulated (default) or can (--can)

@@ -33,3 +33,4 @@ operator:
     - [16.0, 2.5]
     - [18.0, 2.4]
     - [19.0, 0.0]    # the release
+rig: {file: ../rig/space-rig.yaml}   # the CAN layout; back-end simulated (default) or can (--can)

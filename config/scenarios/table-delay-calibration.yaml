@@ -28,3 +28,4 @@ fit:
   denominator_order: 2    # covers first- and second-order servo lags
   numerator_taps: 3       # absorbs the fractional part of the delay
 write_delay_to: ../rig/table-delay.yaml
+rig: {file: ../rig/space-rig.yaml}   # the CAN layout; back-end simulated (default) or can (--can)

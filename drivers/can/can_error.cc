@@ -34,4 +34,12 @@ void decode_error_frame(const CanFrame& frame, TransportCounters& counters) noex
   }
 }
 
+CanFrame make_bus_off_error_frame() noexcept {
+  CanFrame frame;
+  frame.error = true;
+  frame.id = CAN_ERR_BUSOFF;
+  frame.len = CAN_ERR_DLC;
+  return frame;
+}
+
 }  // namespace moth::drivers::can

@@ -50,6 +50,10 @@ struct TransportCounters {
 // Folds one error frame (SocketCAN layout: class bits in id, controller details in data[1])
 // into the counters and the bus state. Bus-off wins until a restart is reported.
 void decode_error_frame(const CanFrame& frame, TransportCounters& counters) noexcept;
+// The error frame a controller reports on entering bus-off (CAN_ERR_BUSOFF, SocketCAN layout),
+// for fault injection: vcan carries an error frame sent from user space to every socket whose
+// CAN_RAW_ERR_FILTER has the class, and InProcessBus to endpoints whose error_mask has it.
+[[nodiscard]] CanFrame make_bus_off_error_frame() noexcept;
 
 class Transport {
  public:

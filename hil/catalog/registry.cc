@@ -1,7 +1,7 @@
-#include "hil/demo/demo_scenario.h"
-#include "hil/space/space_scenarios.h"
-
 #include "hil/catalog/catalog.h"
+#include "hil/demo/demo_scenario.h"
+#include "hil/humanoid/humanoid_scenarios.h"
+#include "hil/space/space_scenarios.h"
 
 namespace moth::hil {
 
@@ -14,6 +14,8 @@ const std::vector<ScenarioKind>& scenario_kinds() {
        "payload thrown at an undamped contact through the tables: CoR vs theory"},
       {"space_hil", &build_space_hil_scenario,
        "teleoperated massive-payload HIL (thesis 2.4-2.5): operator, delay line, slave arm, rig"},
+      {"push_pull", &build_push_pull_scenario,
+       "humanoids pushing/pulling a heavy box in ODE (thesis 3.3, 4.3): QP, QP w/o JT, cone, PD"},
   };
   return kinds;
 }

@@ -4,7 +4,8 @@
 
 namespace moth::hil::config {
 
-control::DelayCompensationModel read_compensation(Map& map, const Document& doc) {
+control::DelayCompensationModel read_compensation(Map& map, const Document& doc,
+                                                  DelayFileRead* delay_file) {
   control::DelayCompensationModel model;
   model.enabled = map.choice("mode", {"off", "predict"}) == "predict";
   const bool has_number = map.has("delay_s");
@@ -23,6 +24,7 @@ control::DelayCompensationModel read_compensation(Map& map, const Document& doc)
       root.done();
       model.delay_s = record.xy_delay_s;
       model.hexa_delay_s = record.hexa_delay_s;
+      if (delay_file != nullptr) *delay_file = DelayFileRead{true, doc.resolve(written), record};
     }
   }
   const Range delay = Range::closed(0.0, 1.0);

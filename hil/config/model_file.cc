@@ -6,6 +6,7 @@
 
 #include "hil/config/payload_reader.h"
 #include "hil/config/reader.h"
+#include "hil/config/rig_layout_reader.h"
 #include "hil/config/slave_rig_reader.h"
 #include "hil/config/table_delay_file.h"
 #include "hil/config/tables_reader.h"
@@ -60,6 +61,8 @@ const char* kind_name(FileKind kind) {
       return "teleop gains";
     case FileKind::kTableDelay:
       return "table delay";
+    case FileKind::kRig:
+      return "rig";
     case FileKind::kUnknown:
       break;
   }
@@ -73,6 +76,7 @@ FileKind detect_file_kind(const std::string& path) {
   // A scenario that lacks its kind is still a scenario: load_scenario says what is missing.
   if (has_any(root, {"kind", "duration_s", "executive"})) return FileKind::kScenario;
   if (has_any(root, {"mass_kg", "inertia_kgm2"})) return FileKind::kPayload;
+  if (is_rig_file(root)) return FileKind::kRig;
   if (has_any(root, {"xy_table", "hexa_table"})) return FileKind::kTables;
   if (has_any(root, {"slave_arm", "grip", "ft_sensor"})) return FileKind::kSlaveRig;
   if (has_any(root, {"force_scale", "force_feedback_gain_mps_per_N", "coupling_gain_per_s",
@@ -103,6 +107,18 @@ std::vector<std::string> check_model_file(const std::string& path, FileKind kind
     case FileKind::kTableDelay:
       (void)read_table_delay(root);
       break;
+    case FileKind::kRig: {
+      const drivers::rig::RigLayout rig = read_rig_layout(root);
+      root.done();
+      if (!doc.has_errors()) {
+        try {
+          for (const std::string& m : check_budget(rig)) root.where().error(m);
+        } catch (const std::exception& e) {
+          root.where().error(e.what());
+        }
+      }
+      return doc.errors();
+    }
     case FileKind::kScenario:
     case FileKind::kRobot:
     case FileKind::kUnknown:

@@ -6,6 +6,8 @@
 //   slave rig    config/rig/slave-rig.yaml slave_arm, grip, ft_sensor  (slave_rig_reader.h)
 //   teleop gains config/teleop/*.yaml     force_scale, damping, ...    (teleop_reader.h)
 //   table delay  config/rig/table-delay.yaml xy_delay_s, hexa_delay_s  (table_delay_file.h)
+//   rig          config/rig/space-rig.yaml buses, devices: the CAN layout, held to its bus-load
+//                budget                                               (rig_layout_reader.h)
 //   robot        *.urdf                   (control/rbd's URDF loader; checked by the caller)
 //   scenario     kind:, duration_s, executive (hil/catalog's load_scenario; checked by the caller)
 // The kind comes from the contents (a `kind:` key, else the model's own keys), then the folder
@@ -23,7 +25,8 @@ enum class FileKind {
   kTables,
   kSlaveRig,
   kTeleop,
-  kTableDelay
+  kTableDelay,
+  kRig
 };
 
 [[nodiscard]] const char* kind_name(FileKind kind);  // "payload", "slave rig", ...

@@ -44,7 +44,10 @@ bool parse_long(const YAML::Node& node, long& out) {
   const std::string& s = node.Scalar();
   char* end = nullptr;
   errno = 0;
-  out = std::strtol(s.c_str(), &end, 10);
+  // Decimal, or hexadecimal with 0x as YAML 1.2's core schema has it (CAN identifiers); a
+  // leading 0 is not octal.
+  const bool hex = s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+  out = std::strtol(s.c_str(), &end, hex ? 16 : 10);
   return !s.empty() && end != nullptr && *end == '\0' && errno == 0;
 }
 
@@ -414,6 +417,16 @@ Map List::map_at(std::size_t i) {
 
 double List::number_at(std::size_t i, Range range) {
   return to_number(*context_, node_[i], path_ + "[" + std::to_string(i) + "]", range).value_or(0.0);
+}
+
+std::string List::string_at(std::size_t i) {
+  const YAML::Node v = node_[i];
+  if (!v.IsScalar()) {
+    record(*context_, v.Mark(), path_ + "[" + std::to_string(i) + "]",
+           "expected a string, got " + describe(v));
+    return {};
+  }
+  return v.Scalar();
 }
 
 std::vector<double> List::numbers_at(std::size_t i, std::size_t size, Range range) {

@@ -144,6 +144,7 @@ class List {
   [[nodiscard]] std::size_t size() const;
   Map map_at(std::size_t i);  // element i must be a mapping
   double number_at(std::size_t i, Range range = Range::any());
+  std::string string_at(std::size_t i);  // element i must be a scalar
   std::vector<double> numbers_at(std::size_t i, std::size_t size = 0, Range range = Range::any());
   [[nodiscard]] Where where() const;
   [[nodiscard]] Where where_at(std::size_t i) const;

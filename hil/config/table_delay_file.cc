@@ -24,6 +24,11 @@ TableDelayRecord read_table_delay(Map& root) {
   record.xy_fit_percent = root.number_or("xy_fit_percent", record.xy_fit_percent, Range::any());
   record.hexa_fit_percent =
       root.number_or("hexa_fit_percent", record.hexa_fit_percent, Range::any());
+  record.rig_backend = root.string_or("rig_backend", record.rig_backend);
+  record.rig_hash = root.string_or("rig_hash", record.rig_hash);
+  if (auto rig = root.list_if("rig")) {
+    for (std::size_t i = 0; i < rig->size(); ++i) record.rig.push_back(rig->string_at(i));
+  }
   return record;
 }
 
@@ -50,6 +55,13 @@ void write_table_delay_file(const std::string& path, const TableDelayRecord& rec
       << "identified_by: \"" << record.identified_by << "\"\n"
       << "xy_fit_percent: " << number_text(record.xy_fit_percent) << "\n"
       << "hexa_fit_percent: " << number_text(record.hexa_fit_percent) << "\n";
+  if (!record.rig_hash.empty()) {
+    out << "# The rig it was identified on (a run on another rig is warned: hil/space/README.md).\n"
+        << "rig_backend: \"" << record.rig_backend << "\"\n"
+        << "rig_hash: \"" << record.rig_hash << "\"\n"
+        << "rig:\n";
+    for (const std::string& entry : record.rig) out << "  - \"" << entry << "\"\n";
+  }
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 

@@ -2,7 +2,11 @@
 // The identified table delay file: written by the table-delay calibration (kind
 // table_calibration), read by compensation.delay_from.
 //   xy_delay_s: 0.00757   hexa_delay_s: 0.0030   identified_by: "..."   xy_fit_percent: 99.9 ...
+//   rig_backend: "simulated"   rig_hash: "3f0c..."   rig: ["period_s=0.001", ...]
+// The last three say which rig the delay belongs to (hil/space/rig_identity.h); a file
+// without them predates that record, and every run that reads it is warned.
 #include <string>
+#include <vector>
 
 #include "hil/config/reader.h"
 
@@ -14,6 +18,10 @@ struct TableDelayRecord {
   std::string identified_by;  // the scenario that wrote it
   double xy_fit_percent{};
   double hexa_fit_percent{};
+  // The rig the delay was identified on; empty in a file written before moth recorded it.
+  std::string rig_backend;
+  std::string rig_hash;
+  std::vector<std::string> rig;  // the rig's identity, one "key=value" per entry
 };
 
 // Reads the root mapping of such a file; errors are recorded (file:line:col).

@@ -12,3 +12,13 @@ get_target_property(_moth_idl_sources moth_hil_dds_idl INTERFACE_SOURCES)
 target_sources(moth_hil_dds PRIVATE ${_moth_idl_sources})
 target_include_directories(moth_hil_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(moth_hil_dds moth_hil_dds_idl_generate)
+
+# The default configuration files, compiled in (embedded_config.h). configure_file re-runs when
+# either file changes.
+file(READ ${PROJECT_SOURCE_DIR}/config/dds/loopback.xml MOTH_DDS_LOOPBACK_XML)
+file(READ ${PROJECT_SOURCE_DIR}/config/dds/topics.yaml MOTH_DDS_TOPICS_YAML)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/dds/embedded_config.cc.in
+               ${CMAKE_CURRENT_BINARY_DIR}/hil_dds_embedded_config.cc @ONLY)
+target_sources(moth_hil_dds PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/hil_dds_embedded_config.cc)
+# The publication table is read with hil/config; the operator input is the space HIL's slot type.
+target_link_libraries(moth_hil_dds PUBLIC moth_hil_config moth_hil_space)

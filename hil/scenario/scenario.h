@@ -23,12 +23,21 @@
 
 namespace moth::hil {
 
+// Something a builder found that does not stop the run but that the user must see: printed
+// before the run and written to summary.json ("warnings"). `key` is stable, for scripts and for
+// flags that turn a warning into a refusal (moth run --refuse-rig-mismatch).
+struct ScenarioWarning {
+  std::string key;
+  std::string message;
+};
+
 struct Scenario {
   std::string name;
   std::string kind;
   std::string description;
   std::string file;
   rt::ExecutiveConfig executive;
+  std::vector<ScenarioWarning> warnings;
   std::vector<std::unique_ptr<rt::Task>> tasks;  // stepped in this order every cycle
   // State the tasks share (wiring structs, models), kept alive as long as the tasks.
   std::vector<std::shared_ptr<void>> shared;

@@ -62,6 +62,24 @@ std::string summary_json(const Scenario& scenario, const rt::ExecutiveConfig& co
   out << "  \"faults\": [";
   if (!r.fault.empty()) out << quote(r.fault);
   out << "],\n";
+  out << "  \"warnings\": [";
+  for (std::size_t i = 0; i < scenario.warnings.size(); ++i) {
+    const ScenarioWarning& w = scenario.warnings[i];
+    out << (i ? ",\n    " : "\n    ") << "{\"key\": " << quote(w.key)
+        << ", \"message\": " << quote(w.message) << "}";
+  }
+  out << (scenario.warnings.empty() ? "],\n" : "\n  ],\n");
+  // The fault's stable kind and details, when a task named it (null otherwise).
+  const auto& m = outcome.metrics;
+  if (m.fault_kind().empty()) {
+    out << "  \"fault\": null,\n";
+  } else {
+    out << "  \"fault\": {\"kind\": " << quote(m.fault_kind());
+    for (const auto& f : m.fault_fields()) {
+      out << ", " << quote(f.key) << ": " << (f.is_number ? number(f.number) : quote(f.text));
+    }
+    out << "},\n";
+  }
   out << "  \"cycles\": " << r.cycles << ",\n";
   out << "  \"sim_time_s\": " << number(r.sim_time_s) << ",\n";
   out << "  \"wall_time_s\": " << number(r.wall_time_s) << ",\n";

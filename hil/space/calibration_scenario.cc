@@ -1,6 +1,6 @@
 // kind: table_calibration — identification of the tables' response delay.
 //
-//   tables: {file: ../rig/tables.yaml}      # the plant (on the real rig: the drives)
+//   tables: {file: ../rig/tables.yaml}      # read by the rig back-end (rig: {backend: ...})
 //   excitation: {amplitude_m: 0.002, f_start_hz: 0.2, f_end_hz: 8, sweep_s: 20, settle_s: 1}
 //   measurement_noise_m: 1.0e-6             # seeded white noise on the recorded actual pose
 //   seed: 1
@@ -10,7 +10,10 @@
 // Timeline: settle, chirp on x (the X-Y table), settle, chirp on z (the HEXA), settle. The chirp
 // is linear in frequency with a cosine taper over its first and last 10 % so the command starts
 // and ends at rest (no speed step). Each sweep records commanded and measured actual, and
-// report() fits them (control/dtc/delay_identification.h).
+// report() fits them (control/dtc/delay_identification.h). It runs on any rig back-end: it
+// needs only the commanded and the measured pose. The comparison with the tables' true delay
+// (true_delay_s, delay_error_percent and their hexa_ twins) is made only when the back-end has
+// ground truth (a simulator).
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -20,7 +23,9 @@
 
 #include "control/dtc/delay_identification.h"
 #include "hil/config/table_delay_file.h"
-#include "hil/config/tables_reader.h"
+#include "hil/space/rig_backend_factory.h"
+#include "hil/space/rig_identity.h"
+#include "hil/space/rig_interface.h"
 #include "hil/space/rig_tasks.h"
 #include "hil/space/space_scenarios.h"
 
@@ -28,7 +33,6 @@ namespace moth::hil {
 namespace {
 
 struct CalibrationModel {
-  plant::TableServoModel tables;
   double amplitude_m{0.002};
   double f_start_hz{0.2};
   double f_end_hz{8.0};
@@ -40,6 +44,7 @@ struct CalibrationModel {
   control::DelayFitOptions fit;
   std::string write_delay_to;  // resolved; empty: do not write
   std::string scenario_file;
+  RigIdentity rig;  // recorded with the delay (rig_identity.h)
 };
 
 // Which axis the excitation drives at time t: 0 (x), 2 (z), or -1 (settling), and the offset.
@@ -96,11 +101,12 @@ class ExcitationTask final : public rt::Task {
 
 class CalibrationRecorderTask final : public rt::Task {
  public:
+  // `truth` null: no comparison with the true delay (a back-end without ground truth).
   CalibrationRecorderTask(const CalibrationModel& model, const TableChannel& table_channel,
-                          const TableServoTask& tables)
+                          const RigGroundTruth* truth)
       : model_(model),
         table_channel_(table_channel),
-        tables_(tables),
+        truth_(truth),
         rng_(model.seed),
         noise_(0.0, model.noise_m) {}
   const char* name() const noexcept override { return "calibration"; }
@@ -135,7 +141,8 @@ class CalibrationRecorderTask final : public rt::Task {
   }
 
   void report(rt::Metrics& metrics) const override {
-    const double truth[2] = {tables_.servo().xy_delay_s(), tables_.servo().hexa_delay_s()};
+    const double truth[2] = {truth_ != nullptr ? truth_->xy_delay_s : 0.0,
+                             truth_ != nullptr ? truth_->hexa_delay_s : 0.0};
     const char* prefix[2] = {"", "hexa_"};
     control::DelayFit fits[2];
     bool ok[2] = {false, false};
@@ -147,8 +154,10 @@ class CalibrationRecorderTask final : public rt::Task {
       ok[i] = true;
       const std::string p = prefix[i];
       metrics.set("identified_" + p + "delay_s", fits[i].delay_s);
-      metrics.set("true_" + p + "delay_s", truth[i]);
-      metrics.set(p + "delay_error_percent", 100.0 * (fits[i].delay_s - truth[i]) / truth[i]);
+      if (truth_ != nullptr) {
+        metrics.set("true_" + p + "delay_s", truth[i]);
+        metrics.set(p + "delay_error_percent", 100.0 * (fits[i].delay_s - truth[i]) / truth[i]);
+      }
       metrics.set(p + "fit_percent", fits[i].fit_percent);
       metrics.set(p + "transport_samples", fits[i].transport_samples);
     }
@@ -159,6 +168,7 @@ class CalibrationRecorderTask final : public rt::Task {
       record.identified_by = model_.scenario_file;
       record.xy_fit_percent = fits[0].fit_percent;
       record.hexa_fit_percent = fits[1].fit_percent;
+      stamp_rig(model_.rig, record);
       config::write_table_delay_file(model_.write_delay_to, record);
     }
   }
@@ -166,7 +176,7 @@ class CalibrationRecorderTask final : public rt::Task {
  private:
   const CalibrationModel& model_;
   const TableChannel& table_channel_;
-  const TableServoTask& tables_;
+  const RigGroundTruth* truth_;
   double period_s_{0.001};
   std::vector<double> commanded_[2];  // 0: x (X-Y table), 1: z (HEXA)
   std::vector<double> measured_[2];
@@ -184,9 +194,7 @@ void build_table_calibration_scenario(config::Map& root, const config::Document&
   auto model = std::make_shared<CalibrationModel>();
   model->scenario_file = doc.file();
   const std::size_t errors_before = root.error_count();
-  config::Map tables = root.map("tables");
-  model->tables = config::read_tables(tables, doc);
-  tables.done();
+  std::shared_ptr<RigBackend> rig = make_rig_backend(root, doc, RigBackendRequest{});
   if (auto e = root.map_if("excitation")) {
     const std::size_t before = e->error_count();
     model->amplitude_m = e->number_or("amplitude_m", model->amplitude_m, Range::closed(1e-6, 0.05));
@@ -229,22 +237,23 @@ void build_table_calibration_scenario(config::Map& root, const config::Document&
   // Peak speed of the chirp (amplitude * 2 pi f_end, plus the taper) must be inside the limits
   // that the servo enforces; say so here rather than fault at the end of a sweep.
   const double peak_speed = model->amplitude_m * 2 * std::numbers::pi * model->f_end_hz * 1.1;
-  if (peak_speed > model->tables.xy_max_speed_mps(0) ||
-      peak_speed > model->tables.hexa_max_speed(2)) {
+  const control::PoseRate6& max_rate = rig->limits().table_max_rate_in_rig;
+  if (peak_speed > max_rate(0) || peak_speed > max_rate(2)) {
     root.where("excitation")
         .error("peak chirp speed ~" + std::to_string(peak_speed) +
                " m/s exceeds a table speed limit; lower amplitude_m or f_end_hz");
   }
   if (doc.has_errors()) return;
+  model->rig = rig_identity(*rig, static_cast<double>(out.executive.period_ns) * 1e-9);
 
   auto table_channel = std::make_shared<TableChannel>();
-  auto tables_task =
-      std::make_unique<TableServoTask>(model->tables, *table_channel, control::Pose6::Zero());
-  auto recorder = std::make_unique<CalibrationRecorderTask>(*model, *table_channel, *tables_task);
   out.tasks.push_back(std::make_unique<ExcitationTask>(*model, *table_channel));
-  out.tasks.push_back(std::move(tables_task));
-  out.tasks.push_back(std::move(recorder));
+  out.tasks.push_back(
+      std::make_unique<RigInterfaceTask>(*rig, *table_channel, control::Pose6::Zero()));
+  out.tasks.push_back(
+      std::make_unique<CalibrationRecorderTask>(*model, *table_channel, rig->ground_truth()));
   out.shared.push_back(model);
+  out.shared.push_back(rig);
   out.shared.push_back(table_channel);
 }
 

@@ -1,14 +1,17 @@
 // kind: cor_collision — the payload thrown against a stiff undamped contact through the tables.
 //
 //   payload: {mass_kg: 300, inertia_kgm2: [...]}   # or {file: ../payloads/...}
-//   tables:  {file: ../rig/tables.yaml}
+//   tables:  {file: ../rig/tables.yaml}  # read by the rig back-end (rig: {backend: simulated})
 //   contact: {axis: x, natural_frequency_hz: 3, gap_m: 0.01}   # or stiffness_N_per_m
 //   throw_speed_mps: 0.05
 //   compensation: {mode: off}        # or {mode: predict, delay_from: ../rig/table-delay.yaml}
 //
 // The loop (task order): the contact spring pushes on the grip where the tables *actually* are
 // (the F/T reading, ideal here: no bias or noise, so the CoR measures the delay alone) -> the
-// payload integrates that wrench -> the table command (compensated or not) -> the table servos.
+// payload integrates that wrench -> the table command (compensated or not) -> the rig interface
+// (the tables, behind the scenario's rig back-end). The contact is a virtual environment on the
+// tables' measured pose, so it runs on any back-end; cor_predicted needs the tables' true delay,
+// which only a simulated back-end knows (require_ground_truth).
 // With no table delay the loop's own sampling adds no energy (semi-implicit Euler, see
 // control/payload/payload_dynamics.h), so cor_ideal = 1 for an undamped contact. With the
 // response delay tau the measured force lags the motion by tau, a negative damping k*tau, and
@@ -21,7 +24,9 @@
 #include "control/math/pose6.h"
 #include "hil/config/compensation_reader.h"
 #include "hil/config/payload_reader.h"
-#include "hil/config/tables_reader.h"
+#include "hil/space/rig_backend_factory.h"
+#include "hil/space/rig_identity.h"
+#include "hil/space/rig_interface.h"
 #include "hil/space/rig_tasks.h"
 #include "hil/space/space_scenarios.h"
 
@@ -30,7 +35,6 @@ namespace {
 
 struct CorModel {
   control::PayloadModel payload;
-  plant::TableServoModel tables;
   control::DelayCompensationModel compensation;
   int axis{0};  // 0 x, 1 y, 2 z
   double stiffness_N_per_m{};
@@ -100,8 +104,8 @@ class PayloadTask final : public rt::Task {
 class CorMonitorTask final : public rt::Task {
  public:
   CorMonitorTask(const CorModel& model, const PayloadChannel& payload_channel,
-                 const TableServoTask& tables)
-      : model_(model), payload_channel_(payload_channel), tables_(tables) {}
+                 const RigGroundTruth& truth)
+      : model_(model), payload_channel_(payload_channel), truth_(truth) {}
   const char* name() const noexcept override { return "cor_monitor"; }
   void configure(rt::TaskSetup& setup) override { dt_s_ = setup.period_s; }
   rt::Status start(const rt::CycleTime&) noexcept override {
@@ -127,8 +131,7 @@ class CorMonitorTask final : public rt::Task {
   }
   void report(rt::Metrics& metrics) const override {
     const double wn = std::sqrt(model_.stiffness_N_per_m / model_.payload.mass_kg);
-    const double tau =
-        model_.axis < 2 ? tables_.servo().xy_delay_s() : tables_.servo().hexa_delay_s();
+    const double tau = model_.axis < 2 ? truth_.xy_delay_s : truth_.hexa_delay_s;
     const double predicted = std::exp(std::numbers::pi * wn * tau / 2.0);
     const double ideal = 1.0;  // undamped contact, no delay
     const bool complete = contacts_ >= 1 && !touching_prev_;
@@ -157,7 +160,7 @@ class CorMonitorTask final : public rt::Task {
  private:
   const CorModel& model_;
   const PayloadChannel& payload_channel_;
-  const TableServoTask& tables_;
+  const RigGroundTruth& truth_;  // the tables' true delay, for cor_predicted
   double dt_s_{0.001};
   double v_prev_{};
   double v_in_{};
@@ -176,12 +179,18 @@ void build_cor_collision_scenario(config::Map& root, const config::Document& doc
   config::Map payload = root.map("payload");
   model->payload = config::read_payload(payload, doc);
   payload.done();
-  config::Map tables = root.map("tables");
-  model->tables = config::read_tables(tables, doc);
-  tables.done();
+  std::shared_ptr<RigBackend> rig = make_rig_backend(root, doc, RigBackendRequest{});
+  const RigGroundTruth* truth =
+      rig ? require_ground_truth(*rig, "cor_predicted", "the tables' true response delay", root)
+          : nullptr;
   config::Map compensation = root.map("compensation");
-  model->compensation = config::read_compensation(compensation, doc);
+  config::DelayFileRead delay_file;
+  model->compensation = config::read_compensation(compensation, doc, &delay_file);
   compensation.done();
+  if (rig && model->compensation.enabled && delay_file.present) {
+    const double period_s = static_cast<double>(out.executive.period_ns) * 1e-9;
+    check_delay_record(delay_file.record, delay_file.path, rig_identity(*rig, period_s), out);
+  }
 
   config::Map contact = root.map("contact");
   const std::string axis = contact.choice_or("axis", "x", {"x", "y", "z"});
@@ -207,17 +216,16 @@ void build_cor_collision_scenario(config::Map& root, const config::Document& doc
 
   auto payload_channel = std::make_shared<PayloadChannel>();
   auto table_channel = std::make_shared<TableChannel>();
-  auto tables_task =
-      std::make_unique<TableServoTask>(model->tables, *table_channel, control::Pose6::Zero());
-  auto monitor = std::make_unique<CorMonitorTask>(*model, *payload_channel, *tables_task);
   out.tasks.push_back(std::make_unique<ContactTask>(*model, *table_channel, *payload_channel));
   out.tasks.push_back(std::make_unique<PayloadTask>(*model, *payload_channel));
   out.tasks.push_back(std::make_unique<TableCommandTask>(
       model->payload, model->compensation, *payload_channel, *table_channel,
       Eigen::Vector3d::Zero(), control::Pose6::Zero()));
-  out.tasks.push_back(std::move(tables_task));
-  out.tasks.push_back(std::move(monitor));
+  out.tasks.push_back(
+      std::make_unique<RigInterfaceTask>(*rig, *table_channel, control::Pose6::Zero()));
+  out.tasks.push_back(std::make_unique<CorMonitorTask>(*model, *payload_channel, *truth));
   out.shared.push_back(model);
+  out.shared.push_back(rig);
   out.shared.push_back(payload_channel);
   out.shared.push_back(table_channel);
 }

@@ -5,9 +5,10 @@
 #include "control/teleop/earth_side.h"
 #include "hil/config/compensation_reader.h"
 #include "hil/config/payload_reader.h"
-#include "hil/config/slave_rig_reader.h"
-#include "hil/config/tables_reader.h"
 #include "hil/config/teleop_reader.h"
+#include "hil/space/rig_backend_factory.h"
+#include "hil/space/rig_identity.h"
+#include "hil/space/rig_interface.h"
 #include "hil/space/rig_tasks.h"
 #include "hil/space/space_scenarios.h"
 #include "hil/space/teleop_config.h"
@@ -23,8 +24,7 @@ struct SpaceHilModels {
   control::OperatorScriptModel script;
   config::TeleopConfig teleop;
   control::DelayCompensationModel compensation;
-  plant::TableServoModel tables;
-  plant::SlaveRigModel rig;
+  std::unique_ptr<RigBackend> rig;  // the tables, the slave arm and its F/T sensor
   TeleopMetricsConfig metrics;
   TeleopChannels channels;
   PayloadChannel payload_channel;
@@ -47,14 +47,21 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
     virtual_payload = config::read_payload(*v, doc);
     v->done();
   }
-  if (auto t = root.map_if("tables")) {
-    m->tables = config::read_tables(*t, doc);
-    t->done();
-  }
+  // The rig with the slave arm (the back-end reads its keys: `tables:`, `slave_rig:` for the
+  // simulated one); without `tables:` the simulated tables take the model's defaults.
+  RigBackendRequest rig_request;
+  rig_request.parts.slave_arm = true;
+  rig_request.tables_key_required = false;
+  m->rig = make_rig_backend(root, doc, rig_request);
   {
     config::Map c = root.map("compensation");
-    m->compensation = config::read_compensation(c, doc);
+    config::DelayFileRead delay_file;
+    m->compensation = config::read_compensation(c, doc, &delay_file);
     c.done();
+    if (m->rig && m->compensation.enabled && delay_file.present) {
+      const double period_s = static_cast<double>(out.executive.period_ns) * 1e-9;
+      check_delay_record(delay_file.record, delay_file.path, rig_identity(*m->rig, period_s), out);
+    }
   }
   {
     config::Map t = root.map("teleop");
@@ -65,18 +72,15 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
   OperatorSource operator_source = OperatorSource::kScript;
   {
     // source: script (master_force_N, the default) or input (the executive's "operator" input
-    // slot, written from outside: then no script is read).
+    // slot, written from outside: then no script is read); dds is that slot fed by moth's DDS
+    // subscriber of /moth/operator/wrench (hil/dds/operator_input.h).
     config::Map o = root.map("operator");
-    if (o.choice_or("source", "script", {"script", "input"}) == "input") {
+    if (o.choice_or("source", "script", {"script", "input", "dds"}) != "script") {
       operator_source = OperatorSource::kInput;
     } else {
       m->script = config::read_operator(o);
     }
     o.done();
-  }
-  if (auto r = root.map_if("slave_rig")) {
-    m->rig = config::read_slave_rig(*r, doc);
-    r->done();
   }
   if (auto x = root.map_if("metrics")) {
     m->metrics = read_teleop_metrics(*x);
@@ -102,8 +106,8 @@ void build_space_hil_scenario(config::Map& root, const config::Document& doc, Sc
   out.tasks.push_back(std::make_unique<TableCommandTask>(m->payload, m->compensation,
                                                          m->payload_channel, m->table_channel,
                                                          payload_home_m, table_home));
-  out.tasks.push_back(std::make_unique<TableServoTask>(m->tables, m->table_channel, table_home));
-  out.tasks.push_back(std::make_unique<SlaveRigTask>(m->rig, m->table_channel, channels));
+  out.tasks.push_back(std::make_unique<RigInterfaceTask>(*m->rig, m->table_channel, table_home,
+                                                         slave_arm_ports(channels)));
   out.tasks.push_back(std::make_unique<DownlinkTask>(m->teleop.delay_s, channels));
   out.tasks.push_back(std::make_unique<TeleopMetricsTask>(m->metrics, m->payload.mass_kg, channels,
                                                           m->payload_channel));

@@ -12,7 +12,6 @@ namespace {
 
 constexpr const char* kXyz[3] = {"x", "y", "z"};
 constexpr const char* kPose[6] = {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"};
-constexpr const char* kWrench[6] = {"x_N", "y_N", "z_N", "tx_Nm", "ty_Nm", "tz_Nm"};
 
 // Registers prefix_<axis>_<unit> for the three translational axes.
 void add3(rt::TaskSetup& setup, const std::string& prefix, const char* unit, double* (&slots)[3]) {
@@ -59,7 +58,8 @@ rt::Status EarthTask::step(const rt::CycleTime& time) noexcept {
     *input_age_s_ =
         any ? 1e-9 * static_cast<double>(operator_input_.age_ns(rt::monotonic_now_ns())) : -1.0;
   }
-  if (!control::step_earth_side(model_, channels_.earth, channels_.master_force_W_N, time.period_s)) {
+  if (!control::step_earth_side(model_, channels_.earth, channels_.master_force_W_N,
+                                time.period_s)) {
     fault_.set("earth: the virtual arm or payload reached pitch +-90 deg (B(phi) is singular)");
     return rt::Status::kFault;
   }
@@ -151,63 +151,6 @@ rt::Status HilPayloadTask::step(const rt::CycleTime&) noexcept {
   for (int i = 0; i < 6; ++i) *x_[i] = x(i);
   write3(v_, payload_channel_.state.v_WB_W_mps);
   return rt::Status::kOk;
-}
-
-// --------------------------------------------------------------------------------- rig
-void SlaveRigTask::configure(rt::TaskSetup& setup) {
-  rig_.configure(model_, setup.period_s);
-  rig_.reset(table_channel_.actual_pose_in_rig);  // the hand holds the grip where the tables start
-  for (int i = 0; i < 6; ++i) x_s_[i] = setup.signals.add(std::string("x_s_") + kPose[i]);
-  add3(setup, "v_s", "mps", v_s_);
-  for (int i = 0; i < 6; ++i) f_s_[i] = setup.signals.add(std::string("f_s_") + kWrench[i]);
-  f_true_x_ = setup.signals.add("f_s_true_x_N");
-  publish();
-}
-
-void SlaveRigTask::publish() noexcept {
-  channels_.slave_pose_W = rig_.arm().pose();
-  channels_.slave_velocity_W_mps = rig_.arm().velocity();
-  // The reading is in the sensor frame, which turns with the grip: into the world frame with
-  // the orientation the tables report.
-  const Eigen::Matrix3d R_WS =
-      control::quat_of_rpy(table_channel_.actual_pose_in_rig.tail<3>()).toRotationMatrix();
-  const Vector6& f_S = rig_.ft_reading_S();
-  channels_.measured_wrench_W_N.head<3>().noalias() = R_WS * f_S.head<3>();
-  channels_.measured_wrench_W_N.tail<3>().noalias() = R_WS * f_S.tail<3>();
-  for (int i = 0; i < 6; ++i) {
-    *x_s_[i] = channels_.slave_pose_W(i);
-    *f_s_[i] = channels_.measured_wrench_W_N(i);
-  }
-  write3(v_s_, channels_.slave_velocity_W_mps);
-  *f_true_x_ = rig_.true_wrench_W()(0);
-}
-
-rt::Status SlaveRigTask::step(const rt::CycleTime&) noexcept {
-  const rt::Status s =
-      rig_.step(channels_.law.velocity_command_mps, table_channel_.actual_pose_in_rig,
-                table_channel_.actual_rate_in_rig);
-  publish();
-  if (s != rt::Status::kOk) fault_.set("slave rig: %s", rig_.fault_reason());
-  return s;
-}
-
-rt::Status SlaveRigTask::start(const rt::CycleTime&) noexcept {
-  stop_ramp_ = SafeStopRamp{};
-  return rt::Status::kOk;
-}
-
-rt::StopProgress SlaveRigTask::stopping_step(const rt::CycleTime& time) noexcept {
-  if (rig_.arm().faulted()) return rt::StopProgress::kDone;  // the arm's drive is off
-  if (!stop_ramp_.active()) stop_ramp_.begin(channels_.law.velocity_command_mps);
-  channels_.law.velocity_command_mps = stop_ramp_.advance(time.period_s);
-  // The sensor may stay overloaded (that may be why we stop); the arm is brought to rest anyway.
-  (void)rig_.step(channels_.law.velocity_command_mps, table_channel_.actual_pose_in_rig,
-                  table_channel_.actual_rate_in_rig);
-  publish();
-  if (rig_.arm().faulted()) return rt::StopProgress::kDone;
-  return stop_ramp_.finished() && rig_.arm().velocity().norm() < 1e-6
-             ? rt::StopProgress::kDone
-             : rt::StopProgress::kInProgress;
 }
 
 // ----------------------------------------------------------------------------- metrics

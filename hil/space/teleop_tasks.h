@@ -6,12 +6,13 @@
 //   UplinkTask      f_m, x_vir (and f_vir, for the comparison) arrive on orbit t_delay later
 //   SlaveLawTask    the slave-arm velocity command, eq. 2.3
 //   HilPayloadTask  the measured F/T wrench drives the 6-DOF payload (control/payload)
-//   TableCommandTask, TableServoTask (rig_tasks.h): compensation, then the tables
-//   SlaveRigTask    the rig plant: arm follows v_s,c, the F/T sensor samples the grip wrench
+//   TableCommandTask (rig_tasks.h): the compensated table command
+//   RigInterfaceTask (rig_interface.h): the rig, behind its back-end: the tables move, the arm
+//                   follows v_s,c, the F/T sensor samples the grip wrench (turned into W)
 //   DownlinkTask    the slave's pose, velocity and wrench arrive on earth t_delay later
 //   TeleopMetricsTask  the §2.4-2.5 figures of merit
-// Every task but the last two stands for a real part: on the real rig SlaveRigTask and
-// TableServoTask give way to the drivers, with the same channels.
+// Only the rig interface touches hardware (or its simulation): the back-end behind it is chosen
+// by the scenario's `rig:` key (rig_backend_factory.h), the other tasks do not change.
 #include <cstdint>
 
 #include "control/delay/delay_line.h"
@@ -19,10 +20,9 @@
 #include "control/teleop/earth_side.h"
 #include "control/teleop/operator_script.h"
 #include "control/teleop/slave_arm_law.h"
+#include "hil/space/rig_interface.h"
 #include "hil/space/rig_tasks.h"
-#include "hil/space/safe_stop_ramp.h"
 #include "hil/space/teleop_config.h"
-#include "plant/rig/slave_rig.h"
 #include "rt/core/task.h"
 
 namespace moth::hil {
@@ -54,12 +54,18 @@ struct TeleopChannels {
   UplinkSample on_orbit;                      // the uplink's output, UplinkTask
   control::SlaveArmLawIn law_in;              // what the law used this cycle, SlaveLawTask
   control::SlaveArmLawOut law;                // v_s,c and its terms, SlaveLawTask
-  // The rig's outputs at the end of the cycle, used by the next one (SlaveRigTask).
+  // The rig's outputs at the end of the cycle, used by the next one (the rig interface).
   Pose6 slave_pose_W{Pose6::Zero()};             // x_s
   Twist6 slave_velocity_W_mps{Twist6::Zero()};   // v_s
   Wrench6 measured_wrench_W_N{Wrench6::Zero()};  // f_s, the F/T reading turned into W
   DownlinkSample on_earth;                       // the downlink's output, DownlinkTask
 };
+
+// The rig interface's slave-arm ports on these channels: v_s,c in, x_s, v_s, f_s out.
+inline SlaveArmPorts slave_arm_ports(TeleopChannels& channels) {
+  return {&channels.law.velocity_command_mps, &channels.slave_pose_W,
+          &channels.slave_velocity_W_mps, &channels.measured_wrench_W_N};
+}
 
 // Where the operator's f_m comes from: the scenario's script, or the executive's input slot
 // kOperatorInput, written from outside the cycle (the operator over DDS, a test).
@@ -150,34 +156,6 @@ class HilPayloadTask final : public rt::Task {
   double dt_s_{};
   double* x_[6]{};
   double* v_[3]{};
-};
-
-class SlaveRigTask final : public rt::Task {
- public:
-  SlaveRigTask(const plant::SlaveRigModel& model, const TableChannel& table_channel,
-               TeleopChannels& channels)
-      : model_(model), table_channel_(table_channel), channels_(channels) {}
-  [[nodiscard]] const char* name() const noexcept override { return "slave_rig"; }
-  void configure(rt::TaskSetup& setup) override;
-  rt::Status step(const rt::CycleTime& time) noexcept override;
-  rt::Status start(const rt::CycleTime& time) noexcept override;
-  // Safe stop: the arm's last velocity command ramps to zero over kSafeStopRamp_s (as the tables
-  // do, so the grip spring stays relaxed), written to channels.law as what the arm is commanded;
-  // done when the ramp is over and the arm is at rest, or at once when the arm has faulted (its
-  // drive is off). An F/T overload does not end the ramp: the arm still has to be brought to rest.
-  rt::StopProgress stopping_step(const rt::CycleTime& time) noexcept override;
-
- private:
-  void publish() noexcept;
-  const plant::SlaveRigModel& model_;
-  const TableChannel& table_channel_;
-  TeleopChannels& channels_;
-  plant::SlaveRig rig_;
-  SafeStopRamp stop_ramp_;
-  double* x_s_[6]{};
-  double* v_s_[3]{};
-  double* f_s_[6]{};
-  double* f_true_x_{};
 };
 
 class DownlinkTask final : public rt::Task {

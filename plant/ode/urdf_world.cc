@@ -12,14 +12,6 @@
 namespace moth::plant::ode {
 namespace {
 
-// dInitODE2 once per process (thread-safe), and ODE's per-thread data for each thread that
-// builds a world. dCloseODE is never called: worlds may outlive any single owner.
-void ensure_ode_initialized() {
-  static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
-  dAllocateODEDataForThread(dAllocateMaskAll);
-}
-
 Eigen::Vector3d to_eigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 Eigen::Quaterniond body_quaternion(dBodyID body) {
@@ -43,8 +35,30 @@ void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 out) {
 
 }  // namespace
 
+// dCloseODE is never called: worlds may outlive any single owner.
+void ensure_ode_initialized() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  dAllocateODEDataForThread(dAllocateMaskAll);
+}
+
 UrdfWorld::UrdfWorld(const std::string& urdf_path, const UrdfWorldOptions& options)
     : model_(control::rbd::load_urdf_file(urdf_path, options.urdf)), options_(options) {
+  build(urdf_path, nullptr, nullptr);
+}
+
+UrdfWorld::UrdfWorld(const std::string& urdf_path, const UrdfWorldOptions& options,
+                     dWorldID shared_world, dSpaceID parent_space)
+    : model_(control::rbd::load_urdf_file(urdf_path, options.urdf)),
+      options_(options),
+      owns_world_(false) {
+  if (shared_world == nullptr) {
+    throw std::invalid_argument(model_.source + ": UrdfWorld: shared world is null");
+  }
+  build(urdf_path, shared_world, parent_space);
+}
+
+void UrdfWorld::build(const std::string& urdf_path, dWorldID shared_world, dSpaceID parent_space) {
   const std::vector<UrdfCollision> collisions = load_urdf_collisions(urdf_path);
   bodies_.resize(static_cast<std::size_t>(model_.nbodies));
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -61,16 +75,26 @@ UrdfWorld::UrdfWorld(const std::string& urdf_path, const UrdfWorldOptions& optio
   tau_ = Eigen::VectorXd::Zero(model_.njoints);
 
   ensure_ode_initialized();
-  world_ = dWorldCreate();
-  space_ = dSimpleSpaceCreate(nullptr);
-  dWorldSetGravity(world_, 0.0, 0.0, -options_.gravity_mps2);
+  if (owns_world_) {
+    world_ = dWorldCreate();
+    dWorldSetGravity(world_, 0.0, 0.0, -options_.gravity_mps2);
+  } else {
+    world_ = shared_world;
+  }
+  space_ = dSimpleSpaceCreate(parent_space);
   for (Body& body : bodies_) body.id = dBodyCreate(world_);
   build_joints_and_geoms(collisions);
 }
 
 UrdfWorld::~UrdfWorld() {
   if (space_ != nullptr) dSpaceDestroy(space_);  // destroys its geoms
-  if (world_ != nullptr) dWorldDestroy(world_);  // destroys bodies and joints
+  if (owns_world_) {
+    if (world_ != nullptr) dWorldDestroy(world_);  // destroys bodies and joints
+    return;
+  }
+  for (const Joint& joint : joints_) dJointDestroy(joint.id);
+  if (base_weld_ != nullptr) dJointDestroy(base_weld_);
+  for (const Body& body : bodies_) dBodyDestroy(body.id);
 }
 
 // ODE integrates each body with the inverse of its rotational inertia, so every body needs a
@@ -258,7 +282,7 @@ void UrdfWorld::set_joint_torques(const Eigen::VectorXd& tau) {
   tau_.head(n) = tau.head(n);
 }
 
-void UrdfWorld::step(double dt_s) {
+void UrdfWorld::apply_joint_torques() {
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const double tau = tau_(static_cast<Eigen::Index>(i));
     if (joints_[i].prismatic) {
@@ -267,6 +291,10 @@ void UrdfWorld::step(double dt_s) {
       dJointAddHingeTorque(joints_[i].id, tau);
     }
   }
+}
+
+void UrdfWorld::step(double dt_s) {
+  apply_joint_torques();
   dWorldStep(world_, dt_s);
 }
 

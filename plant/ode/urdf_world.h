@@ -34,6 +34,10 @@
 
 namespace moth::plant::ode {
 
+// dInitODE2 once per process (thread-safe) and ODE's per-thread data for the calling thread;
+// every constructor here calls it, and so must code that makes ODE objects of its own first.
+void ensure_ode_initialized();
+
 struct UrdfWorldOptions {
   double gravity_mps2 = 9.81;        // along -z of the world
   bool fixed_base = false;           // weld the root body to the world at its set_state pose
@@ -49,6 +53,14 @@ class UrdfWorld {
   // cannot integrate (no mass, or a rotational inertia about its centre of mass that is not
   // positive definite, e.g. a lone point mass: rbd accepts it, ODE's inverse inertia does not).
   UrdfWorld(const std::string& urdf_path, const UrdfWorldOptions& options);
+  // The same robot built into a world that someone else owns (the humanoid plant puts several
+  // robots and an object in one world and steps it itself): its bodies and joints go into
+  // `shared_world`, its geoms into a new simple space inside `parent_space` (nullptr: a
+  // top-level space). options.gravity_mps2 is not applied (the world's owner sets gravity).
+  // The destructor then removes only this robot's joints, bodies and space; the world must
+  // outlive it. Joints others attached to its bodies are left attached to nothing.
+  UrdfWorld(const std::string& urdf_path, const UrdfWorldOptions& options, dWorldID shared_world,
+            dSpaceID parent_space);
   ~UrdfWorld();
   UrdfWorld(const UrdfWorld&) = delete;
   UrdfWorld& operator=(const UrdfWorld&) = delete;
@@ -71,7 +83,10 @@ class UrdfWorld {
                  const Eigen::VectorXd& q_joints, const Eigen::VectorXd& qd_joints);
   // Joint torques (N m) or forces (N), applied at every following step until changed.
   void set_joint_torques(const Eigen::VectorXd& tau);
-  void step(double dt_s);  // dWorldStep
+  // Adds the joint torques to the ODE joints for the next world step (ODE clears added forces
+  // after each step). step() does this itself; a shared world's owner calls it before it steps.
+  void apply_joint_torques();
+  void step(double dt_s);  // apply_joint_torques, then dWorldStep of the whole world
 
   Eigen::VectorXd joint_positions() const;                      // allocates; see the Ref overloads
   Eigen::VectorXd joint_velocities() const;                     // allocates
@@ -112,6 +127,7 @@ class UrdfWorld {
   };
 
   void check_bodies() const;
+  void build(const std::string& urdf_path, dWorldID shared_world, dSpaceID parent_space);
   void build_joints_and_geoms(const std::vector<UrdfCollision>& collisions);
   void apply_forward_kinematics(const Eigen::Isometry3d& T_WB, const Eigen::Vector3d& v_WB_W,
                                 const Eigen::Vector3d& w_WB_W, const Eigen::VectorXd& q,
@@ -120,6 +136,7 @@ class UrdfWorld {
   control::rbd::Model model_;
   UrdfWorldOptions options_;
   dWorldID world_{nullptr};
+  bool owns_world_{true};
   dSpaceID space_{nullptr};
   dJointID base_weld_{nullptr};
   std::vector<Body> bodies_;   // per rbd body

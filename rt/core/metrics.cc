@@ -28,4 +28,18 @@ bool Metrics::has(const std::string& key) const noexcept {
   return false;
 }
 
+bool Metrics::set_fault_kind(const std::string& kind) {
+  if (!fault_kind_.empty()) return false;
+  fault_kind_ = kind;
+  return true;
+}
+
+void Metrics::add_fault_field(const std::string& key, const std::string& text) {
+  fault_fields_.push_back({key, text, 0.0, false});
+}
+
+void Metrics::add_fault_field(const std::string& key, double number) {
+  fault_fields_.push_back({key, {}, number, true});
+}
+
 }  // namespace moth::rt

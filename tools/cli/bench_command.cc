@@ -144,6 +144,7 @@ void add_bench_command(CLI::App& app) {
     const int code = bench_rt(*args);
     if (code != 0) throw CLI::RuntimeError(code);
   });
+  add_humanoid_bench_commands(*bench);
 }
 
 }  // namespace moth::cli

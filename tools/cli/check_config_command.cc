@@ -25,6 +25,10 @@ std::size_t check_file(const std::string& file) {
     switch (kind) {
       case FileKind::kScenario: {
         const hil::Scenario scenario = hil::load_scenario(file);
+        for (const hil::ScenarioWarning& w : scenario.warnings) {
+          std::fprintf(stderr, "%s: warning [%s]: %s\n", file.c_str(), w.key.c_str(),
+                       w.message.c_str());
+        }
         std::printf("%s: ok (checked as a scenario of kind %s, %zu tasks)\n", file.c_str(),
                     scenario.kind.c_str(), scenario.tasks.size());
         return 0;

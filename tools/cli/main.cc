@@ -15,6 +15,12 @@ int main(int argc, char** argv) {
   moth::cli::add_bench_command(app);
   moth::cli::add_qp_command(app);
   moth::cli::add_robot_command(app);
+  moth::cli::add_busload_command(app);
+  moth::cli::add_mon_command(app);
+  moth::cli::add_record_command(app);
+  moth::cli::add_plot_command(app);
+  moth::cli::add_operator_command(app);
+  moth::cli::add_devsim_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

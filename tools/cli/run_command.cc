@@ -1,13 +1,21 @@
 // moth run SCENARIO.yaml [--clock stepped|realtime] [--duration S] [--out DIR] [--require-rt]
+//          [--no-dds] [--dds-config FILE|XML] [--dds-domain N] [--dds-topics FILE]
+//          [--can IF[,IF...]]   the rig's buses on SocketCAN, in the rig file's bus order
+//          [--refuse-rig-mismatch]   refuse a delay file identified on another rig
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "hil/catalog/catalog.h"
+#include "hil/dds/run_session.h"
 #include "hil/scenario/runner.h"
+#include "hil/space/rig_backend_factory.h"
+#include "hil/space/rig_identity.h"
 #include "tools/cli/commands.h"
 
 namespace moth::cli {
@@ -37,15 +45,30 @@ struct RunArgs {
   std::string out_dir;
   bool require_rt = false;
   bool quiet = false;
+  bool no_dds = false;
+  bool refuse_rig_mismatch = false;
+  hil::dds::DdsRunOptions dds;
+  std::vector<std::string> can;
 };
 
 int run(const RunArgs& args) {
   hil::Scenario scenario;
+  // --can: the rig back-end `can` by default, on these interfaces (hil/space/README.md).
+  hil::set_rig_can_interfaces(args.can);
   try {
     scenario = hil::load_scenario(args.scenario);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
+  }
+  for (const hil::ScenarioWarning& w : scenario.warnings) {
+    const bool refused = args.refuse_rig_mismatch && w.key == hil::kDelayRecordRigMismatch;
+    std::fprintf(stderr, "moth run: %s [%s]: %s\n", refused ? "error" : "warning", w.key.c_str(),
+                 w.message.c_str());
+    if (refused) {
+      std::fprintf(stderr, "moth run: refused (--refuse-rig-mismatch)\n");
+      return 2;
+    }
   }
   hil::RunOptions options;
   if (args.clock == "stepped") options.clock = rt::ClockKind::kStepped;
@@ -55,6 +78,19 @@ int run(const RunArgs& args) {
   options.out_dir = args.out_dir.empty() ? default_out_dir(scenario.name) : args.out_dir;
   options.show_progress = !args.quiet;
   options.stop_flag = &g_stop_requested;
+
+  // DDS publication (hil/dds/README.md): every configuration error is found before the run.
+  std::unique_ptr<hil::dds::DdsRunSession> dds;
+  if (!args.no_dds) {
+    try {
+      dds = std::make_unique<hil::dds::DdsRunSession>(args.dds);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "moth run: %s\n", e.what());
+      return 2;
+    }
+    options.before_run = [&dds](rt::Executive& executive) { dds->attach(executive); };
+    options.after_run = [&dds] { dds->detach(); };
+  }
 
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
@@ -77,6 +113,7 @@ int run(const RunArgs& args) {
     return 2;
   }
   const rt::RunResult& r = outcome.result;
+  if (dds) dds->finish(r);
   for (const auto& step : r.rt_setup.steps) {
     if (!step.ok && !step.skipped) {
       std::fprintf(stderr, "warning: RT set-up step %s failed: %s\n", step.step.c_str(),
@@ -107,6 +144,7 @@ int run(const RunArgs& args) {
               static_cast<unsigned long long>(r.rows_lost),
               static_cast<unsigned long long>(r.rt_allocations),
               r.allocation_guard_active ? "" : " (allocation guard not linked)");
+  if (dds) dds->print_summary(stdout);
   if (!outcome.metrics.entries().empty()) {
     std::printf("metrics\n");
     for (const auto& [key, value] : outcome.metrics.entries())
@@ -127,6 +165,10 @@ void add_run_command(CLI::App& app) {
   // No CLI::ExistingFile check: load_scenario reports a missing file like every other bad input
   // (file: cannot open the file (no such file)), with status 2.
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--can", args->can,
+                  "The rig's CAN buses on these SocketCAN interfaces, in the rig file's bus order "
+                  "(back-end can; default: the in-process emulated rig)")
+      ->delimiter(',');
   cmd->add_option("--clock", args->clock,
                   "stepped: one period per cycle, no sleep; realtime: 1 kHz wall clock")
       ->check(CLI::IsMember({"stepped", "realtime"}));
@@ -136,7 +178,20 @@ void add_run_command(CLI::App& app) {
                   "Output folder for summary.json and log.csv (default: runs/NAME-TIME)");
   cmd->add_flag("--require-rt", args->require_rt,
                 "A failed RT set-up step is an error, not a warning");
+  cmd->add_flag("--refuse-rig-mismatch", args->refuse_rig_mismatch,
+                "Refuse to start when the compensation's delay file was identified on another "
+                "rig (otherwise a warning, also in summary.json)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
+  cmd->add_flag("--no-dds", args->no_dds, "Do not publish over DDS (published by default)");
+  cmd->add_option("--dds-config", args->dds.config,
+                  "Cyclone DDS configuration: a file, file:// URI or inline XML, as "
+                  "CYCLONEDDS_URI (default: $MOTH_DDS_CONFIG, else the built-in "
+                  "config/dds/loopback.xml)");
+  cmd->add_option("--dds-domain", args->dds.domain_id,
+                  "DDS domain id (default: $ROS_DOMAIN_ID, else 0)")
+      ->check(CLI::Range(0, 232));
+  cmd->add_option("--dds-topics", args->dds.topics_file,
+                  "Publication table (default: the built-in config/dds/topics.yaml)");
   cmd->callback([args] {
     const int code = run(*args);
     if (code != 0) throw CLI::RuntimeError(code);

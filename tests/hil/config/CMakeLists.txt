@@ -1,2 +1,2 @@
 moth_add_test(hil_config_reader_test SOURCES reader_test.cc LIBS moth_hil_config LABELS unit)
-moth_add_test(hil_config_model_readers_test SOURCES payload_reader_test.cc tables_reader_test.cc rig_teleop_reader_test.cc executive_reader_test.cc model_file_test.cc LIBS moth_hil_config LABELS unit)
+moth_add_test(hil_config_model_readers_test SOURCES payload_reader_test.cc tables_reader_test.cc rig_teleop_reader_test.cc executive_reader_test.cc model_file_test.cc rig_file_reader_test.cc LIBS moth_hil_config LABELS unit)

@@ -79,7 +79,8 @@ TEST(DdsMsgIdl, MothMsgsMatchTheirIdl) {
     EXPECT_EQ(from_msg, read_idl_struct(idl)) << entry.path().string() << " vs " << idl.string();
     ++checked;
   }
-  EXPECT_EQ(checked, 2);  // CycleStats, ExecutiveState: raise when a message is added
+  EXPECT_EQ(checked,
+            3);  // CycleStats, ExecutiveState, OperatorInputStatus: raise when one is added
 }
 
 // The IDL-to-ROS spelling used above, on each form it handles.

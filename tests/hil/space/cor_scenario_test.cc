@@ -83,11 +83,12 @@ TEST(CorScenario, DesignCheckThreeMillisecondsGives1093) {
 
 TEST(CorScenario, NoDelayMeansNoEnergyGained) {
   // Tables without delay or lag: the loop itself (semi-implicit Euler, force from the pose just
-  // reached) restitutes to O((wn*dt)^2) = 4e-4.
+  // reached) restitutes to O((wn*dt)^2) = 4e-4. Frames always take two cycles, so this runs on
+  // the frameless `direct` back-end.
   const CorResult r =
       run_cor(space_test::scenario_copy("cor-uncompensated.yaml", "cor-nodelay.yaml",
                                         {{"tables: {file: " + kConfig + "/rig/tables.yaml}",
-                                          "tables: {file: " + kConfig +
+                                          "rig: {backend: direct}\ntables: {file: " + kConfig +
                                               "/rig/tables.yaml, xy_table: {response: "
                                               "{transport_delay_s: 0, dynamics: none}}}"}}));
   std::printf("no delay: cor %.6f, predicted %.6f\n", r.cor, r.predicted);
@@ -96,9 +97,11 @@ TEST(CorScenario, NoDelayMeansNoEnergyGained) {
 }
 
 TEST(CorScenario, CompensationWithTheRightDelayFixesOtherDelaysToo) {
-  // A 12 ms pure transport delay, compensated with delay_s given as a number.
+  // A 12 ms pure delay, compensated with delay_s given as a number: the frames' 2 ms and a
+  // drive with 10 ms of dead time of its own (direct back-end: the emulated rig's servo takes
+  // no transport delay, so that the frames' latency never counts twice).
   const std::string tables = "tables: {file: " + kConfig + "/rig/tables.yaml}";
-  const std::string slow = "tables: {file: " + kConfig +
+  const std::string slow = "rig: {backend: direct}\ntables: {file: " + kConfig +
                            "/rig/tables.yaml, xy_table: {response: {transport_delay_s: 0.012, "
                            "dynamics: none}}}";
   const CorResult off = run_cor(

@@ -150,8 +150,12 @@ TEST(SpaceConfig, ShippedTablesFile) {
   root.done();
   doc.throw_if_errors();
   EXPECT_EQ(m.xy_response.dynamics, plant::ServoResponseModel::Dynamics::kSecondOrder);
-  EXPECT_NEAR(plant::effective_delay_s(m.xy_response), 0.00757042, 1e-8);
-  EXPECT_NEAR(plant::effective_delay_s(m.hexa_response), 0.003, 1e-15);
+  // The servo models carry no transport delay: the CAN frames add their 2 ms (hil/space/README.md,
+  // "Timing"), giving the rig's 7.57 ms and 3 ms.
+  EXPECT_EQ(m.xy_response.transport_delay_s, 0.0);
+  EXPECT_EQ(m.hexa_response.transport_delay_s, 0.0);
+  EXPECT_NEAR(plant::effective_delay_s(m.xy_response) + 0.002, 0.00757042, 1e-8);
+  EXPECT_NEAR(plant::effective_delay_s(m.hexa_response) + 0.002, 0.003, 1e-15);
   EXPECT_EQ(m.hexa_max(3), 0.26);
 }
 

@@ -31,7 +31,7 @@ TEST(SpaceHilConfig, TheShippedScenariosLoad) {
     SCOPED_TRACE(name);
     Scenario s = load_scenario(teleop_test::shipped(name));
     EXPECT_EQ(s.kind, "space_hil");
-    EXPECT_EQ(s.tasks.size(), 9u);
+    EXPECT_EQ(s.tasks.size(), 8u);  // the rig interface is one task
   }
 }
 

@@ -70,10 +70,10 @@ TEST(SpaceHil, ForceFeedbackLowersTheMaximumForceAndTheMse) {
   // (a stiff grip reaches it, the compliant one slightly less; noise adds < 0.2 N).
   EXPECT_LT(on.metrics.at("max_force_N"), 14.0 + 0.2);
   EXPECT_GT(on.metrics.at("max_force_N"), 10.0);
-  expect_readme_figure(on, "max_force_N", 12.150);
-  expect_readme_figure(on, "force_mse_N2", 0.9838);
-  expect_readme_figure(off, "max_force_N", 47.700);
-  expect_readme_figure(off, "force_mse_N2", 59.049);
+  expect_readme_figure(on, "max_force_N", 12.313);
+  expect_readme_figure(on, "force_mse_N2", 0.9855);
+  expect_readme_figure(off, "max_force_N", 47.750);
+  expect_readme_figure(off, "force_mse_N2", 59.066);
 }
 
 void expect_hils1(const char* file, double readme_error_m) {
@@ -90,12 +90,12 @@ void expect_hils1(const char* file, double readme_error_m) {
   expect_readme_figure(run, "max_position_error_m", readme_error_m);
 }
 
-TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm4500kg) { expect_hils1("hils1.yaml", 0.2819e-3); }
+TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm4500kg) { expect_hils1("hils1.yaml", 0.2907e-3); }
 TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm3000kg) {
-  expect_hils1("hils1-3000kg.yaml", 0.2687e-3);
+  expect_hils1("hils1-3000kg.yaml", 0.2763e-3);
 }
 TEST(SpaceHil, Hils1VirtualArmFollowsTheSlaveArm6000kg) {
-  expect_hils1("hils1-6000kg.yaml", 0.2994e-3);
+  expect_hils1("hils1-6000kg.yaml", 0.3097e-3);
 }
 
 TEST(SpaceHil, Hils2PredictsTheSlaveThroughAFiveSecondDelay) {
@@ -105,8 +105,8 @@ TEST(SpaceHil, Hils2PredictsTheSlaveThroughAFiveSecondDelay) {
   expect_clean(run);
   EXPECT_LE(run.metrics.at("max_position_error_m"), 2e-3);
   EXPECT_NEAR(run.metrics.at("max_force_N"), 28.0, 0.15 * 28.0);
-  expect_readme_figure(run, "max_force_N", 27.875);
-  expect_readme_figure(run, "max_position_error_m", 0.4804e-3);
+  expect_readme_figure(run, "max_force_N", 27.938);
+  expect_readme_figure(run, "max_position_error_m", 0.4809e-3);
 
   // The delay line is exact to the sample: the slave's reference starts 5000 cycles after the
   // operator's push, and the downlink shows the slave on earth 5000 cycles after it moved.

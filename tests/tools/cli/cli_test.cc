@@ -164,10 +164,11 @@ TEST(MothCli, CheckConfigChecksStandaloneModelFilesAndSaysAsWhat) {
     const char* as;
   } rows[] = {{"/payloads/payload-4500kg.yaml", "(checked as a payload file)"},
               {"/rig/tables.yaml", "(checked as a tables file)"},
+              {"/rig/space-rig.yaml", "(checked as a rig file)"},
               {"/rig/slave-rig.yaml", "(checked as a slave rig file)"},
               {"/teleop/thesis-table-2.2.yaml", "(checked as a teleop gains file)"},
               {"/robots/hrp2.urdf", "(checked as a robot: 'hrp2', 30 joints"},
-              {"/scenarios/hils2.yaml", "(checked as a scenario of kind space_hil, 9 tasks)"}};
+              {"/scenarios/hils2.yaml", "(checked as a scenario of kind space_hil, 8 tasks)"}};
   for (const auto& row : rows) {
     const Result r = run("check-config " + config + row.file);
     EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -202,3 +203,103 @@ TEST(MothCli, AMissingReferencedFileIsReportedAtItsKey) {
 }
 
 }  // namespace
+
+// moth busload: the shipped rig fits its budget on every bus; --json has the contract's keys in
+// the rig's bus order; a rig over budget is exit 1 for busload and bad input for check-config.
+TEST(MothCli, BusloadPrintsEveryBusWithinBudget) {
+  const std::string rig = std::string(MOTH_SOURCE_DIR) + "/config/rig/space-rig.yaml";
+  const Result text = run("busload " + rig);
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_THAT(text.output, HasSubstr("0x080      1     65     1.000     65.00  SYNC (counter)"));
+  EXPECT_THAT(text.output, HasSubstr("0x201      6    115     1.000    115.00  xy_table.x RPDO1"));
+  EXPECT_THAT(text.output, HasSubstr("load: 5.02 frames per cycle, 526.3 us per cycle = 52.6 %"));
+  EXPECT_THAT(text.output, ::testing::Not(HasSubstr("OVER BUDGET")));
+  const Result json = run("busload " + rig + " --json");
+  EXPECT_EQ(json.exit_code, 0) << json.output;
+  std::size_t at = 0;
+  for (const char* bus : {"xy", "hexa-a", "hexa-b", "hexa-c", "slave"}) {
+    const std::size_t found = json.output.find(std::string("{\"name\": \"") + bus + "\"", at);
+    ASSERT_NE(found, std::string::npos) << bus << " after " << at << " in " << json.output;
+    at = found;
+  }
+  EXPECT_THAT(json.output, HasSubstr("\"bitrate\": 1000000, \"data_bitrate\": 0, "
+                                     "\"frames_per_cycle\": 5.02, \"busy_us_per_cycle\": 526.3, "
+                                     "\"load_percent\": 52.63}"));
+  // At 2 kHz the same frames take twice the share: over budget.
+  const Result fast = run("busload " + rig + " --rate-hz 2000");
+  EXPECT_EQ(fast.exit_code, 1) << fast.output;
+  EXPECT_THAT(fast.output, HasSubstr("105.3 % (OVER BUDGET)"));
+}
+
+TEST(MothCli, CheckConfigRefusesARigOverBudget) {
+  const std::string dir = temp_dir("busload");
+  std::ofstream(dir + "/rig.yaml")
+      << "name: crowded\nbuses:\n  - {name: one, bitrate_bps: 1000000}\ndevices:\n"
+         "  xy_table: {axes: [{name: x, bus: one, node_id: 1}, {name: y, bus: one, node_id: 2}]}\n"
+         "  ft_sensor: {bus: one, command_id: 0x064, sample_ids: [0x001, 0x002]}\n";
+  const Result busload = run("busload " + dir + "/rig.yaml");
+  EXPECT_EQ(busload.exit_code, 1) << busload.output;
+  EXPECT_THAT(busload.output, HasSubstr("= 79.6 % (OVER BUDGET)"));
+  const Result check = run("check-config " + dir + "/rig.yaml");
+  EXPECT_EQ(check.exit_code, 2) << check.output;
+  EXPECT_THAT(check.output, HasSubstr("bus 'one': worst-case load 79.6 % at 1000 Hz (7.02 frames "
+                                      "per cycle) is over the budget of 60 %"));
+  std::ofstream(dir + "/clash.yaml")
+      << "buses:\n  - {name: a}\n  - {name: b}\ndevices:\n"
+         "  xy_table: {axes: [{name: x, bus: a, node_id: 1}, {name: y, bus: a, node_id: 1}]}\n"
+         "  slave_arm: {bus: c, node_id: 5}\n";
+  const Result clash = run("check-config " + dir + "/clash.yaml");
+  EXPECT_EQ(clash.exit_code, 2) << clash.output;
+  EXPECT_THAT(clash.output, HasSubstr("devices.slave_arm.bus: expected one of the rig's buses (a, "
+                                      "b), got 'c'"));
+}
+
+TEST(MothCli, CheckConfigNamesAClashingNodeIdOnce) {
+  const std::string dir = temp_dir("busload-clash");
+  std::ofstream(dir + "/rig.yaml")
+      << "buses:\n  - {name: a}\ndevices:\n"
+         "  xy_table: {axes: [{name: x, bus: a, node_id: 1}, {name: y, bus: a, node_id: 1}]}\n"
+         "  ft_sensor: {bus: a, command_id: 0x181, sample_ids: [0x001, 0x002]}\n";
+  const Result r = run("check-config " + dir + "/rig.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("devices.xy_table.axes[1]: xy_table.y: node id 1 on bus 'a' is "
+                                  "already taken by xy_table.x"));
+  EXPECT_THAT(r.output, HasSubstr("ft_sensor uses identifier 0x181 on bus 'a', already used by "
+                                  "xy_table.x"));
+  EXPECT_THAT(r.output, HasSubstr("2 error(s) (checked as a rig file)"));
+}
+
+// A delay file identified on another rig: a warning by default (console and summary.json),
+// a refusal to start with --refuse-rig-mismatch (hil/space/rig_identity.h).
+TEST(MothCli, DelayFileFromAnotherRigWarnsOrIsRefused) {
+  const std::string dir = temp_dir("rig-mismatch");
+  const std::string config = std::string(MOTH_SOURCE_DIR) + "/config";
+  std::string text = read(config + "/scenarios/cor-compensated.yaml");
+  for (std::size_t at = text.find("../"); at != std::string::npos; at = text.find("../", at))
+    text.replace(at, 3, config + "/");
+  text += "rig: {backend: direct}\n";  // plant/rig stepped without frames: another response
+  std::ofstream(dir + "/cor-direct.yaml") << text;
+
+  const Result warned = run("run " + dir +
+                            "/cor-direct.yaml --clock stepped --duration 0.2 -q "
+                            "--no-dds --out " +
+                            dir + "/out");
+  ASSERT_EQ(warned.exit_code, 0) << warned.output;
+  EXPECT_THAT(warned.output, HasSubstr("moth run: warning [delay_record_rig_mismatch]: "));
+  EXPECT_THAT(warned.output, HasSubstr("back-end simulated -> direct"));
+  EXPECT_THAT(read(dir + "/out/summary.json"),
+              HasSubstr("{\"key\": \"delay_record_rig_mismatch\", \"message\": "));
+
+  const Result refused = run("run " + dir +
+                             "/cor-direct.yaml --clock stepped --duration 0.2 -q "
+                             "--no-dds --refuse-rig-mismatch --out " +
+                             dir + "/refused");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr("refused (--refuse-rig-mismatch)"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/refused/summary.json"));
+
+  // The shipped scenario on its own rig: no warning.
+  const Result clean = run("check-config " + config + "/scenarios/cor-compensated.yaml");
+  EXPECT_EQ(clean.exit_code, 0) << clean.output;
+  EXPECT_THAT(clean.output, ::testing::Not(HasSubstr("warning")));
+}

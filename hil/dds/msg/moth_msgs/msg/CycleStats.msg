@@ -1,13 +1,14 @@
 # The real-time executive's cycle timing, published once per statistics window.
 # Wire form: hil/dds/idl/moth_msgs/msg/CycleStats.idl (moth_msgs::msg::dds_::CycleStats_).
 
-# stamp: wall-clock time at the end of the window; frame_id: empty (not spatial).
+# Published on /moth/executive/cycle_stats (10 Hz of executive time by default).
+# stamp: the executive's cycle time; frame_id: empty (not spatial).
 std_msgs/Header header
-# Cycles run since start, at the end of the window.
+# Cycles run since start, at the stamp.
 uint64 cycle
-# Executive time at the end of the window [s] (cycle * period).
+# Executive time at the stamp [s] (cycle * period).
 float64 time_s
-# Wake-up latency (actual minus scheduled wake-up) over the window [ns].
+# Wake-up latency (actual minus scheduled wake-up) since start [ns] (0 in stepped runs).
 int64 wakeup_latency_p50_ns
 int64 wakeup_latency_p99_ns
 int64 wakeup_latency_max_ns
@@ -15,5 +16,5 @@ int64 wakeup_latency_max_ns
 uint64 overruns
 # Periods skipped by the 'skip' overrun policy, since start.
 uint64 missed_slots
-# Rows dropped because a consumer's ring was full (all consumers), since start.
+# Snapshots the DDS publisher lost because its ring was full, since start (must stay 0).
 uint64 rows_lost

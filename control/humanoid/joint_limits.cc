@@ -1,0 +1,56 @@
+#include "control/humanoid/joint_limits.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace moth::control::humanoid {
+namespace {
+
+// eq. 4.15: the torque window around the measured phi intersected with the structural range.
+// When phi is so far outside the range that the two do not meet, the window is the reference
+// that pulls back with the full torque.
+void position_window(const GeneratorModel& m, int j, double phi, double* lo, double* hi) {
+  const double reach = m.tau_max_Nm[j] / m.servo_gain[j];
+  *lo = std::max(phi - reach, m.position_min[j]);
+  *hi = std::min(phi + reach, m.position_max[j]);
+  if (*lo > *hi) {
+    const double back = phi > m.position_max[j] ? phi - reach : phi + reach;
+    *lo = back;
+    *hi = back;
+  }
+}
+
+}  // namespace
+
+void joint_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_dot,
+                               VecRef lb, VecRef ub) {
+  const double mu_p = model.config.limit_position_gain_per_s2;
+  const double mu_v = model.config.limit_velocity_gain_per_s;
+  for (int j = 0; j < model.n; ++j) {
+    double lo = 0.0, hi = 0.0;
+    position_window(model, j, phi[j], &lo, &hi);
+    const double v_max = model.velocity_max[j];
+    double l = std::max(mu_p * (lo - phi[j]), mu_v * (-v_max - phi_dot[j]));
+    double u = std::min(mu_p * (hi - phi[j]), mu_v * (v_max - phi_dot[j]));
+    if (l > u) std::swap(l, u);
+    lb[j] = l;
+    ub[j] = u;
+  }
+}
+
+void integrate_reference(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_ddot,
+                         VecRef phi_ref, VecRef phi_dot_ref) {
+  const double dt = model.config.dt_s;
+  for (int j = 0; j < model.n; ++j) {
+    const double previous = phi_ref[j];
+    phi_dot_ref[j] += phi_ddot[j] * dt;
+    const double next = previous + phi_dot_ref[j] * dt;
+    double lo = 0.0, hi = 0.0;
+    position_window(model, j, phi[j], &lo, &hi);
+    const double clamped = std::clamp(next, lo, hi);
+    if (clamped != next) phi_dot_ref[j] = (clamped - previous) / dt;
+    phi_ref[j] = clamped;
+  }
+}
+
+}  // namespace moth::control::humanoid

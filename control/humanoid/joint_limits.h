@@ -1,0 +1,31 @@
+#pragma once
+// Joint limits of the motion generators (thesis eq. 4.13-4.16). RT-safe: no allocation.
+//
+// The servo is tau = P (phi_ref - phi) (eq. 4.13), so a reference within phi +- tau_max / P keeps
+// the torque within its limit (eq. 4.14). That torque window intersected with the structural
+// range is [phi_min, phi_max] (eq. 4.15), and eq. 4.16 maps it into joint-acceleration bounds
+//   lb = max(mu_p (phi_min - phi), mu_v (-v_max - phi_dot)),
+//   ub = min(mu_p (phi_max - phi), mu_v ( v_max - phi_dot)).
+// Inside the structural range and the velocity limits every term of lb is <= 0 and every term
+// of ub >= 0, so phi_ddot = 0 is always feasible there. Outside them the two bounds can cross;
+// they are then ordered (the interval between the two demands), which keeps the QP feasible and
+// still points both sides back toward the limits.
+#include <Eigen/Core>
+
+#include "control/humanoid/generator_model.h"
+
+namespace moth::control::humanoid {
+
+using ConstVecRef = Eigen::Ref<const Eigen::VectorXd>;
+using VecRef = Eigen::Ref<Eigen::VectorXd>;
+
+void joint_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_dot,
+                               VecRef lb, VecRef ub);
+
+// Integrates phi_ddot twice into the servo reference (semi-implicit Euler) and clamps the
+// reference into the window of eq. 4.14-4.15; a clamped joint's reference velocity becomes the
+// clamped step over dt (no wind-up). phi is the measured position.
+void integrate_reference(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_ddot,
+                         VecRef phi_ref, VecRef phi_dot_ref);
+
+}  // namespace moth::control::humanoid

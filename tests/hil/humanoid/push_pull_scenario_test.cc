@@ -1,0 +1,113 @@
+// The push_pull kind in the executive (stepped, and once under the real-time clock): every
+// shipped scenario runs, allocates nothing on the cycle thread, logs the signals the thesis'
+// figures plot, and reports the metric names. Runs are short (0.3 s of simulated time):
+// the thesis' claims are in push_pull_thesis_test.cc.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "humanoid_test_util.h"
+#include "rt/core/state_machine.h"
+
+namespace moth::hil {
+namespace {
+
+using humanoid_test::run_file;
+using humanoid_test::shipped;
+
+void expect_clean(const RunOutcome& run) {
+  EXPECT_EQ(run.result.state, rt::State::kStopped) << run.result.fault;
+  EXPECT_TRUE(run.result.allocation_guard_active);
+  EXPECT_EQ(run.result.rt_allocations, 0u);
+}
+
+const char* const kCommonMetrics[] = {
+    "object_transported_m", "object_max_tilt_rad", "max_abs_norm_torque", "qp_solve_us_p50",
+    "qp_solve_us_p99",      "qp_failures",         "real_time_factor"};
+
+TEST(PushPullScenario, TwoRobotsRunWithoutAllocatingAndReportTheMetrics) {
+  for (const char* name : {"push-pull-2robots-qp.yaml", "push-pull-2robots-pd.yaml",
+                           "push-pull-2robots-qp-nojt.yaml"}) {
+    const RunOutcome run = run_file(shipped(name), 0.3);
+    humanoid_test::print_metrics(name, run);
+    expect_clean(run);
+    EXPECT_EQ(run.result.cycles, 301u) << name;
+    for (const char* m : kCommonMetrics) EXPECT_TRUE(run.metrics.has(m)) << name << ": " << m;
+    for (const char* m : {"pull_foot_slip_m", "push_foot_slip_m", "min_cond_push_N",
+                          "min_cond_pull_N", "avg_norm_torque_push", "avg_norm_torque_pull"}) {
+      EXPECT_TRUE(run.metrics.has(m)) << name << ": " << m;
+    }
+    // Two 30-DOF robots: q, q_dot, tau, phi_ref, tau_n (5 x 30 each), the wrenches, poses, Cond.
+    EXPECT_GE(run.signal_names.size(), 400u) << name;
+    // The reference clamp of eq. 4.14 bounds the servo demand P (phi_ref - phi) by tau_max.
+    EXPECT_LE(run.metrics.at("max_abs_norm_torque"), 1.0 + 1e-9) << name;
+    EXPECT_GT(run.metrics.at("real_time_factor"), 0.0);
+  }
+}
+
+TEST(PushPullScenario, SignalsCoverTheThesisFigures) {
+  const RunOutcome run = run_file(shipped("push-pull-2robots-qp.yaml"), 0.05);
+  const auto& names = run.signal_names;
+  for (const char* s :
+       {"push_q_r_knee_rad", "pull_qd_r_knee_radps", "push_tau_r_knee_Nm",
+        "pull_phi_ref_r_knee_rad", "push_tau_n_r_elbow", "push_f_r_hand_x_N", "pull_m_l_hand_y_Nm",
+        "pull_f_r_foot_z_N", "push_cond_r_foot_N", "pull_cond_est_l_foot_N", "push_p_r_sole_x_m",
+        "object_x_m", "object_pitch_rad", "object_tilt_rad", "plant_us", "control_cycle_us"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), s), names.end()) << s;
+  }
+}
+
+TEST(PushPullScenario, OneRobotRunsAndStandsOnItsWeightAtTheStart) {
+  for (const char* name : {"push-1robot.yaml", "pull-1robot.yaml"}) {
+    Scenario scenario = load_scenario(shipped(name));
+    RunOptions options;
+    options.clock = rt::ClockKind::kStepped;
+    options.duration_s = 0.3;
+    options.keep_rows = true;
+    const RunOutcome run = run_scenario(scenario, options);
+    expect_clean(run);
+    const std::string role = std::string(name).substr(0, 4);
+    EXPECT_TRUE(run.metrics.has(role + "_foot_slip_m")) << name;
+    EXPECT_FALSE(run.metrics.has(std::string(role == "push" ? "pull" : "push") + "_foot_slip_m"));
+    // After the settling phase the feet carry the robot (HRP-2: 58.0 kg) less what the welded
+    // hands hang on the box: the first cycle's sole forces are 480-600 N in sum.
+    const double fz =
+        run.column(role + "_f_r_foot_z_N").front() + run.column(role + "_f_l_foot_z_N").front();
+    EXPECT_GT(fz, 480.0) << name;
+    EXPECT_LT(fz, 600.0) << name;
+    EXPECT_GT(run.metrics.at("min_cond_" + role + "_N"), 0.0) << name;  // 0.3 s: still standing
+  }
+}
+
+TEST(PushPullScenario, SteppedRunsAreIdentical) {
+  const auto once = [] {
+    Scenario scenario = load_scenario(shipped("push-1robot.yaml"));
+    RunOptions options;
+    options.clock = rt::ClockKind::kStepped;
+    options.duration_s = 0.2;
+    options.keep_rows = true;
+    return run_scenario(scenario, options);
+  };
+  const RunOutcome a = once();
+  const RunOutcome b = once();
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (const char* s :
+       {"object_x_m", "push_q_r_knee_rad", "push_f_r_foot_z_N", "push_cond_r_foot_N"}) {
+    EXPECT_EQ(a.column(s), b.column(s)) << s;
+  }
+}
+
+TEST(PushPullScenario, RunsUnderTheRealTimeClock) {
+  // 0.2 s at 1 kHz on the wall clock; overruns are possible on a loaded machine (skip policy),
+  // so only the run's outcome is asserted, never its timing.
+  const RunOutcome run = run_file(shipped("push-1robot.yaml"), 0.2, rt::ClockKind::kRealtime);
+  expect_clean(run);
+  EXPECT_GT(run.result.cycles, 0u);
+  EXPECT_TRUE(run.metrics.has("real_time_factor"));
+}
+
+}  // namespace
+}  // namespace moth::hil

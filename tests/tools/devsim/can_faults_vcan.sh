@@ -1,0 +1,122 @@
+#!/bin/sh
+# CAN faults over real SocketCAN: `moth devsim` (the emulated rig on vcan0..vcan4) and
+# `moth run --can ... --clock stepped` as two processes, hils1 cut to 10 s with the pull starting
+# at 0.2 s. One case per call:
+#   bus_off         devsim sends a CAN_ERR_BUSOFF error frame on hexa-a (vcan1) at 0.6 s
+#   heartbeat_loss  the drive of hexa_table.arm3 stops its heartbeat at 0.4 s
+#   devsim_killed   devsim is killed (SIGKILL) once the run is under way
+# Each must end with moth run's exit code 1 (a fault), the fault named in summary.json, and the
+# run stopped (the tables and the arm at rest in the last rows of log.csv).
+#   can_faults_vcan.sh MOTH_EXE SOURCE_DIR CASE
+set -eu
+moth=$1
+src=$2
+case=$3
+out=$(mktemp -d /tmp/moth-canfault.XXXXXX)
+devsim_pid=
+run_pid=
+cleanup() {
+  [ -n "$devsim_pid" ] && kill "$devsim_pid" 2>/dev/null || true
+  [ -n "$run_pid" ] && kill "$run_pid" 2>/dev/null || true
+  rm -rf "$out"
+}
+trap cleanup EXIT
+ifs=vcan0,vcan1,vcan2,vcan3,vcan4
+for i in 0 1 2 3 4; do
+  ip link show vcan$i >/dev/null 2>&1 || { echo "no vcan$i: run inside tools/vcan-run -n 5" >&2; exit 1; }
+done
+# The shipped rig with a heartbeat every 1 s instead of 100 ms and a 5 s answer timeout (both
+# wall-clock): a guest's emulated CPU on a loaded machine can stall a process for 0.3 s and more,
+# which the shipped 0.1 s / 2.5 x 100 ms would take for a fault before any injection. The run is
+# long enough (10 s of cycles, 100 s and more of wall time in a QEMU guest) that each injected
+# fault is detected well before its end; the fault ends it.
+sed 's/^heartbeat_period_ms: .*/heartbeat_period_ms: 1000/' "$src/config/rig/space-rig.yaml" \
+  > "$out/space-rig.yaml"
+grep -q '^heartbeat_period_ms: 1000$' "$out/space-rig.yaml" || { echo "no heartbeat_period_ms in space-rig.yaml" >&2; exit 1; }
+sed -e "s#\.\./#$src/config/#g" -e 's/^duration_s: 30/duration_s: 10/' \
+    -e 's/- \[1.0, 0.0\]/- [0.2, 0.0]/' -e 's/- \[1.0, 1.4\]/- [0.2, 1.4]/' \
+    -e "s#^rig: .*#rig: {file: $out/space-rig.yaml, answer_timeout_s: 5}#" \
+    "$src/config/scenarios/hils1.yaml" > "$out/scenario.yaml"
+grep -q "^rig: {file: $out/space-rig.yaml" "$out/scenario.yaml" || { echo "no rig: line in hils1.yaml" >&2; exit 1; }
+grep -q '^duration_s: 10$' "$out/scenario.yaml" || { echo "no duration_s: 30 in hils1.yaml" >&2; exit 1; }
+inject=
+case "$case" in
+  bus_off) inject="--inject bus_off@0.6:hexa-a"; kind=can_bus_off ;;
+  heartbeat_loss) inject="--inject heartbeat_loss@0.4:hexa_table.arm3"; kind=can_heartbeat_lost ;;
+  devsim_killed) kind=can_no_answer ;;
+  *) echo "unknown case $case" >&2; exit 2 ;;
+esac
+# The guest reads the binary over 9p: page it in first, so that no run stalls on it mid-cycle.
+cat "$moth" > /dev/null
+start=$(date +%s.%N)
+# shellcheck disable=SC2086
+"$moth" devsim --rig "$out/space-rig.yaml" --tables "$src/config/rig/tables.yaml" \
+  --slave-rig "$src/config/rig/slave-rig.yaml" --can $ifs $inject 2> "$out/devsim.err" &
+devsim_pid=$!
+# moth run's configure sends what devsim must see: wait until it listens (a guest on a loaded
+# machine can take seconds to load the program).
+for _ in $(seq 600); do
+  grep -q "waiting for SYNC" "$out/devsim.err" && break
+  kill -0 "$devsim_pid" 2>/dev/null || { cat "$out/devsim.err" >&2; exit 1; }
+  sleep 0.1
+done
+grep -q "waiting for SYNC" "$out/devsim.err" || { echo "moth devsim did not start in 60 s" >&2; exit 1; }
+"$moth" run "$out/scenario.yaml" --clock stepped --no-dds -q --can $ifs --out "$out/run" \
+  > "$out/run.out" 2>&1 &
+run_pid=$!
+if [ "$case" = devsim_killed ]; then
+  # Under way (log.csv is there once the run has configured), then a few seconds of cycles:
+  # the stepped two-process run does ~100 cycles per second in the QEMU guest.
+  while kill -0 "$run_pid" 2>/dev/null && [ ! -s "$out/run/log.csv" ]; do sleep 0.2; done
+  sleep 4
+  kill -9 "$devsim_pid"
+  wait "$devsim_pid" 2>/dev/null || true
+  devsim_pid=
+fi
+rc=0
+wait "$run_pid" || rc=$?
+run_pid=
+[ -n "$devsim_pid" ] && { kill "$devsim_pid"; wait "$devsim_pid" || true; devsim_pid=; }
+end=$(date +%s.%N)
+cat "$out/devsim.err" >&2
+cat "$out/run.out" >&2
+[ "$rc" -eq 1 ] || { echo "moth run: exit code $rc, expected 1 (a fault)" >&2; exit 1; }
+/usr/bin/python3 - "$out/run" "$kind" "$case" <<'PY'
+import csv, json, sys
+run, kind, case = sys.argv[1:]
+summary = json.load(open(run + "/summary.json"))
+fault = summary["fault"]
+print("fault:", json.dumps(fault))
+assert summary["state"] == "fault", summary["state"]
+assert fault and fault["kind"] == kind, fault
+# Where the text names a bus, the record names the same one.
+if " bus " in fault["text"]:
+    assert " bus " + fault["bus"] + " " in fault["text"] or fault["text"].endswith(" bus " + fault["bus"]) or (" bus " + fault["bus"] + ":") in fault["text"], fault
+if case == "bus_off":
+    assert fault["bus"] == "hexa-a", fault
+    # injected at run step 600 of devsim; the host's cycle 0 is a few SYNCs after devsim's
+    # run step 0 (4 in-process): detected at 600 - 4 + 1 in lock-step.
+    assert 596 <= fault["detected_cycle"] <= 600, fault
+if case == "heartbeat_loss":
+    assert fault["node"] == 3 and fault["bus"] == "hexa-b", fault
+    assert fault["detected_cycle"] > 400, fault
+rows = list(csv.DictReader(open(run + "/log.csv")))
+detected = int(fault["detected_cycle"])
+assert len(rows) > detected, (len(rows), detected)
+if case == "devsim_killed":
+    # Nothing answers any more: every part is off, the stop ends at once, and nothing more is
+    # measured (the last measurement is held).
+    after = rows[detected:]
+    assert len(after) <= 3, len(after)
+    assert all(r["table_x_m"] == after[0]["table_x_m"] for r in after), after
+    print("rows %d, detected at cycle %d, %d rows after it" % (len(rows), detected, len(after)))
+else:
+    last, before = rows[-1], rows[-11]
+    table_rate = abs(float(last["table_x_m"]) - float(before["table_x_m"])) / 0.010
+    arm = abs(float(last["v_s_x_mps"]))
+    print("rows %d, detected at cycle %d, table x rate at the end %.3g m/s, arm %.3g m/s"
+          % (len(rows), detected, table_rate, arm))
+    assert table_rate < 1e-4, table_rate
+    assert arm < 1e-4, arm
+PY
+echo "case $case: wall $(echo "$end - $start" | bc) s"
