@@ -5,7 +5,7 @@
 #                                       checked against the rig layout (devsim_candump_check)
 #   tools_devsim_calibration_vcan_test  table-delay-calibration (a 2.3 s sweep): the same
 #                                       identified delays as in-process
-#   tools_devsim_can_fault_*_vcan_test  bus-off, heartbeat loss, devsim killed: each a fault in
+#   tools_devsim_can_fault_*_vcan_test  the seven CAN faults of hil/space/README.md: each a fault in
 #                                       summary.json and a controlled stop (can_faults_vcan.sh)
 # The capture checker itself is a unit test on captures made from the layout.
 add_library(moth_test_candump_capture STATIC candump_capture.cc)
@@ -33,12 +33,14 @@ if(MOTH_VCAN_TESTS)
 endif()
 
 # CAN faults over vcan, two processes (can_faults_vcan.sh): bus-off (an error frame from the
-# devsim side), heartbeat loss, and moth devsim killed mid-run. Like the hils1 test, they run on a
+# devsim side), heartbeat loss, moth devsim killed mid-run, and EMCY, a missing TPDO, an F/T pair
+# mismatch and a drive entering fault, injected by devsim. Like the hils1 test, they run on a
 # rig copy with a 1 s heartbeat and a 5 s answer timeout (wall-clock times a loaded guest can miss
 # at the shipped 100 ms / 0.1 s); the in-process fault tests (tests/hil/space/can_fault_test.cc)
 # cover every kind at the shipped timing.
 if(MOTH_VCAN_TESTS)
-  foreach(fault_case bus_off heartbeat_loss devsim_killed)
+  foreach(fault_case bus_off heartbeat_loss devsim_killed emcy missing_tpdo ft_pair_mismatch
+                     drive_fault)
     add_test(NAME tools_devsim_can_fault_${fault_case}_vcan_test
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/can_faults_vcan.sh $<TARGET_FILE:moth>
                      ${CMAKE_SOURCE_DIR} ${fault_case})

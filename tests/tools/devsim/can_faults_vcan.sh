@@ -5,6 +5,9 @@
 #   bus_off         devsim sends a CAN_ERR_BUSOFF error frame on hexa-a (vcan1) at 0.6 s
 #   heartbeat_loss  the drive of hexa_table.arm3 stops its heartbeat at 0.4 s
 #   devsim_killed   devsim is killed (SIGKILL) once the run is under way
+#   emcy, missing_tpdo, ft_pair_mismatch, drive_fault
+#                   injected by devsim at 0.6 s (xy_table.y, hexa_table.arm5, the F/T sensor,
+#                   hexa_table.arm2), as the in-process tests inject them
 # Each must end with moth run's exit code 1 (a fault), the fault named in summary.json, and the
 # run stopped (the tables and the arm at rest in the last rows of log.csv).
 #   can_faults_vcan.sh MOTH_EXE SOURCE_DIR CASE
@@ -44,6 +47,10 @@ case "$case" in
   bus_off) inject="--inject bus_off@0.6:hexa-a"; kind=can_bus_off ;;
   heartbeat_loss) inject="--inject heartbeat_loss@0.4:hexa_table.arm3"; kind=can_heartbeat_lost ;;
   devsim_killed) kind=can_no_answer ;;
+  emcy) inject="--inject emcy@0.6:xy_table.y"; kind=can_emcy ;;
+  missing_tpdo) inject="--inject missing_tpdo@0.6:hexa_table.arm5"; kind=can_missing_tpdo ;;
+  ft_pair_mismatch) inject="--inject ft_pair_mismatch@0.6"; kind=ft_pair_mismatch ;;
+  drive_fault) inject="--inject drive_fault@0.6:hexa_table.arm2"; kind=drive_fault ;;
   *) echo "unknown case $case" >&2; exit 2 ;;
 esac
 # The guest reads the binary over 9p: page it in first, so that no run stalls on it mid-cycle.
@@ -97,6 +104,19 @@ if case == "bus_off":
     # injected at run step 600 of devsim; the host's cycle 0 is a few SYNCs after devsim's
     # run step 0 (4 in-process): detected at 600 - 4 + 1 in lock-step.
     assert 596 <= fault["detected_cycle"] <= 600, fault
+# Injected at devsim's step 600, 3-4 SYNCs ahead of the host's cycle 0: within 3 cycles of it.
+injected_at_600 = {"bus_off", "emcy", "missing_tpdo", "ft_pair_mismatch", "drive_fault"}
+if case in injected_at_600:
+    assert 596 <= fault["detected_cycle"] <= 603, fault
+if case == "emcy":
+    assert fault["device"] == "xy_table.y" and fault["bus"] == "xy", fault
+if case == "missing_tpdo":
+    assert fault["node"] == 5 and fault["bus"] == "hexa-c", fault
+if case == "ft_pair_mismatch":
+    assert fault["bus"] == "slave", fault
+if case == "drive_fault":
+    assert fault["node"] == 2 and fault["bus"] == "hexa-a", fault
+    assert "statusword" in fault["text"], fault
 if case == "heartbeat_loss":
     assert fault["node"] == 3 and fault["bus"] == "hexa-b", fault
     assert fault["detected_cycle"] > 400, fault
