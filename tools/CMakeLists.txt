@@ -12,10 +12,17 @@ file(GLOB _operator_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/operator/
 add_library(moth_tools_operator STATIC ${_operator_srcs})
 target_link_libraries(moth_tools_operator PUBLIC moth_hil_dds)
 
+# fit/ (moth fit): the slave rig fitted to published figures, NLopt's Nelder-Mead (libnlopt-dev).
+file(GLOB _fit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fit/*.cc)
+add_library(moth_tools_fit STATIC ${_fit_srcs})
+target_include_directories(moth_tools_fit PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(moth_tools_fit PUBLIC moth_hil NLopt::nlopt Threads::Threads)
+
 file(GLOB_RECURSE _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(moth ${_cli_srcs} $<TARGET_OBJECTS:moth_alloc_hook>)
 target_include_directories(moth PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(moth PRIVATE moth_hil moth_tools_record moth_tools_operator CLI11::CLI11)
+target_link_libraries(moth PRIVATE moth_hil moth_tools_record moth_tools_operator moth_tools_fit
+                                   CLI11::CLI11)
 # moth plot runs this script (python3-matplotlib); MOTH_PLOT_SCRIPT overrides it at run time.
 target_compile_definitions(moth PRIVATE
                            MOTH_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot/moth_plot.py")

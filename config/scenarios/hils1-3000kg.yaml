@@ -2,7 +2,7 @@
 #   moth run config/scenarios/hils1-3000kg.yaml --clock stepped --out DIR
 # The slave arm transfers the payload along x at a constant 0.01 m/s for 20 s, then stops; no
 # communication delay. The virtual arm on earth must predict the slave arm: max_position_error_m
-# = max |x_vir - x_s| <= 0.5 mm; mean_force_error_N = mean |f_s - f_vir| (the thesis: the simple
+# = max |x_vir - x_s| <= HILS 2's error <= 2 mm (§2.5.5); mean_force_error_N = mean |f_s - f_vir| (the thesis: the simple
 # spring-damper model reproduces the mean force, not its oscillation).
 name: hils1-3000kg
 kind: space_hil

@@ -3,7 +3,10 @@
 namespace moth::hil {
 
 Scenario load_scenario(const std::string& path) {
-  config::Document doc = config::Document::load(path);
+  return load_scenario(config::Document::load(path));
+}
+
+Scenario load_scenario(config::Document doc) {
   config::Map root = doc.root();
   Scenario scenario;
   const std::string kind = read_common_keys(root, doc, scenario);
@@ -17,7 +20,8 @@ Scenario load_scenario(const std::string& path) {
   } else if (!kind.empty()) {
     std::vector<std::string> names;
     std::string list;
-    for (const auto& k : scenario_kinds()) list += (list.empty() ? "'" : ", '") + std::string(k.name) + "'";
+    for (const auto& k : scenario_kinds())
+      list += (list.empty() ? "'" : ", '") + std::string(k.name) + "'";
     root.where("kind").error("expected one of " + list + ", got '" + kind + "'");
   }
   doc.throw_if_errors();

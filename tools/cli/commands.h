@@ -17,5 +17,6 @@ void add_record_command(CLI::App& app);        // moth record         (record_co
 void add_plot_command(CLI::App& app);          // moth plot           (plot_command.cc)
 void add_operator_command(CLI::App& app);      // moth operator       (operator_command.cc)
 void add_devsim_command(CLI::App& app);        // moth devsim         (devsim_command.cc)
+void add_fit_command(CLI::App& app);           // moth fit            (fit_command.cc)
 
 }  // namespace moth::cli
