@@ -51,6 +51,7 @@ GeneratorData::GeneratorData(const GeneratorModel& model)
       qd(model.n),
       phi_ref(Eigen::VectorXd::Zero(model.n)),
       phi_dot_ref(Eigen::VectorXd::Zero(model.n)),
+      qd_filtered(Eigen::VectorXd::Zero(model.n)),
       posture(Eigen::VectorXd::Zero(model.n)) {
   const int n = model.n;
   for (int h = 0; h < 2; ++h) {
@@ -75,10 +76,19 @@ GeneratorData::GeneratorData(const GeneratorModel& model)
     d = Eigen::VectorXd::Zero(n);
     Ntau = Eigen::VectorXd::Zero(n);
     identity_n = Eigen::MatrixXd::Identity(n, n);
-    factor.reserve(n, 4 + n);
+    factor.reserve(n, 4 + n + 8);  // the relaxed QP stacks the 8 rows of eq. 4.8 too
     C.bottomRows(n).diagonal().setConstant(std::sqrt(model.config.posture_weight));
     solver.reserve(nx, model.m_eq, model.m_in);
     result.reserve(nx, model.m_eq, model.m_in);
+    C_relaxed = Eigen::MatrixXd::Zero(4 + n + 8, n);
+    e_relaxed = Eigen::VectorXd::Zero(4 + n + 8);
+    H_relaxed = Eigen::MatrixXd::Zero(nx, nx);
+    J0_relaxed = Eigen::MatrixXd::Zero(nx, nx);
+    g_relaxed = Eigen::VectorXd::Zero(nx);
+    A_eq_relaxed = Eigen::MatrixXd::Zero(model.m_eq - 8, nx);
+    b_eq_relaxed = Eigen::VectorXd::Zero(model.m_eq - 8);
+    solver_relaxed.reserve(nx, model.m_eq - 8, model.m_in);
+    result_relaxed.reserve(nx, model.m_eq - 8, model.m_in);
     settings.regularisation = 0.0;
     // What never changes between cycles is written here once: the cone's coefficient blocks
     // (-B in the equalities, eps I in H, eps^-1/2 I in J0, rho >= 0).
@@ -106,11 +116,14 @@ GeneratorData::GeneratorData(const GeneratorModel& model)
     // storage; not by assigning LDLT(rows), whose moved-from factor state is uninitialised.
     JJt_ldlt.compute(Eigen::MatrixXd::Identity(rows, rows));
   }
+  bound_lo = Eigen::VectorXd::Zero(n);
+  bound_hi = Eigen::VectorXd::Zero(n);
 }
 
 void reset(GeneratorData& data) {
   data.started = false;
   data.warm = false;
+  data.warm_relaxed = false;
   data.cycle = 0;
 }
 
@@ -122,11 +135,14 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
   if (!data.started) {
     data.phi_ref = phi;
     data.phi_dot_ref = in.v.tail(n);
+    data.qd_filtered = in.v.tail(n);
     data.posture = phi;
     for (auto& f : data.previous_foot_force) f = Vector3::UnitZ();
     data.started = true;
   }
   out.fallback = false;
+  out.relaxed = false;
+  out.hand_equality_residual = 0.0;
   out.iterations = 0;
   out.active_constraints = 0;
   out.status = qp::QpStatus::kOptimal;
@@ -143,16 +159,38 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
     out.active_constraints = data.result.active_count;
     data.warm = cfg.warm_start && out.status == qp::QpStatus::kOptimal;
     if (record_this_cycle(cfg.dump, data.cycle)) (void)data.recorder.record(view, data.result);
-    if (data.warm) out.phi_ddot = data.result.x.head(n);
+    if (out.status == qp::QpStatus::kOptimal) {
+      out.phi_ddot = data.result.x.head(n);
+    } else if (cfg.relaxed_slack_weight > 0.0 && out.status != qp::QpStatus::kInvalidInput) {
+      out.status = detail::solve_relaxed_qp(model, data);
+      out.iterations += data.result_relaxed.iterations;
+      if (out.status == qp::QpStatus::kOptimal) {
+        out.relaxed = true;
+        ++data.relaxed_count;
+        out.phi_ddot = data.result_relaxed.x.head(n);
+      }
+    }
   } else {
     detail::solve_pd(model, data, out);
   }
-  out.failures = is_qp(model) ? data.solver.failure_count() : 0;
   if (out.status != qp::QpStatus::kOptimal) {
-    // Safe hold: no acceleration, within the joint bounds (phi_ddot = 0 inside the limits).
+    // No QP solution: brake the reference, phi_ddot = -k phi_dot_ref within eq. 4.16 (k = 0:
+    // the hold phi_ddot = 0, which keeps phi_dot_ref and lets the reference drift on).
     out.fallback = true;
-    joint_acceleration_bounds(model, phi, in.v.tail(n), out.tau_n, out.phi_dot_ref);
-    out.phi_ddot = Eigen::VectorXd::Zero(n).cwiseMax(out.tau_n).cwiseMin(out.phi_dot_ref);
+    ++data.fallback_count;
+    detail::joint_bounds(model, data, phi, data.bound_lo, data.bound_hi);
+    out.phi_ddot = (-cfg.fallback_damping_per_s * data.phi_dot_ref)
+                       .cwiseMax(data.bound_lo)
+                       .cwiseMin(data.bound_hi);
+  }
+  out.failures = data.fallback_count;
+  out.relaxed_count = data.relaxed_count;
+  if (terms_ok && is_qp(model)) {
+    for (int r = 0; r < 8; ++r) {
+      const double residual =
+          data.A_eq.row(model.eq_hand + r).head(n).dot(out.phi_ddot) - data.b_eq[model.eq_hand + r];
+      out.hand_equality_residual = std::max(out.hand_equality_residual, std::abs(residual));
+    }
   }
 
   integrate_reference(model, phi, out.phi_ddot, data.phi_ref, data.phi_dot_ref);

@@ -47,8 +47,14 @@ struct GeneratorOut {
   qp::QpStatus status{qp::QpStatus::kOptimal};     // kOptimal for the PD
   int iterations{0};
   int active_constraints{0};
-  std::uint64_t failures{0};  // QP solves that did not end optimal, since configure
-  bool fallback{false};       // this cycle's phi_ddot is the safe hold (QP failed)
+  // Cycles since configure whose phi_ddot is the fallback (no QP solution: the exact QP and,
+  // if enabled, the relaxed one both failed).
+  std::uint64_t failures{0};
+  // Cycles since configure where eq. 4.8 could not be met and the relaxed QP was used.
+  std::uint64_t relaxed_count{0};
+  bool fallback{false};  // this cycle's phi_ddot is the fallback (README.md, "Feasibility")
+  bool relaxed{false};   // this cycle's phi_ddot is the relaxed QP's
+  double hand_equality_residual{0.0};  // max |B_c (p_ddot_hand - p_ddot_d)| [m/s^2, rad/s^2]
 };
 
 struct GeneratorData {
@@ -67,6 +73,7 @@ struct GeneratorData {
   std::array<Vector3, 2> b_foot{};
   rbd::Matrix6X J_scratch;
   std::array<Vector6, 2> p_ddot_d{};
+  std::array<rbd::Transform, 2> hand_grasp_W{};  // the hands' pose at the first cycle
   std::array<Vector6, 2> hand_vel{};
   Eigen::VectorXd tau_bias;  // c* + g*
   Eigen::VectorXd qd;        // phi_dot
@@ -78,6 +85,15 @@ struct GeneratorData {
   Eigen::MatrixXd identity_n;  // M for the QP w/o JT's regularisation
   qp::QpSolver solver;
   qp::QpResult result;
+  // The relaxed QP (qp_relaxation.cc): eq. 4.8's rows as penalised task rows under C, its own
+  // H, g, J0, equalities (the rows after the hand rows) and solver.
+  Eigen::MatrixXd C_relaxed, H_relaxed, J0_relaxed, A_eq_relaxed;
+  Eigen::VectorXd e_relaxed, g_relaxed, b_eq_relaxed;
+  qp::QpSolver solver_relaxed;
+  qp::QpResult result_relaxed;
+  bool warm_relaxed{false};
+  bool factor_relaxed_ok{false};
+  Eigen::VectorXd bound_lo, bound_hi;  // n: the fallback's copy of eq. 4.16
   qp::QpSettings settings;
   bool warm{false};
   bool factor_ok{false};  // J0 holds this cycle's structured factor
@@ -92,6 +108,10 @@ struct GeneratorData {
   std::int64_t cycle{0};
   std::array<Vector3, 2> previous_foot_force{};  // linearisation point of eq. 4.10
   Eigen::VectorXd phi_ref, phi_dot_ref;
+  Eigen::VectorXd qd_filtered;                  // velocity_filter_hz's state
+  std::array<Vector3, 2> foot_bias_filtered{};  // foot_bias_filter_hz's state (Jdot* phi_dot)
+  std::uint64_t fallback_count{0};
+  std::uint64_t relaxed_count{0};
   Eigen::VectorXd posture;  // phi_0 of the posture term
 
   qp::QpRecorder recorder;  // reserved when config.dump.capacity > 0

@@ -45,6 +45,13 @@ GeneratorModel make_generator_model(rbd::Model robot, const GeneratorConfig& con
   require_positive(config.friction_mu, "friction_mu");
   require_positive(config.limit_position_gain_per_s2, "limit_position_gain_per_s2");
   require_positive(config.limit_velocity_gain_per_s, "limit_velocity_gain_per_s");
+  require(config.relaxed_slack_weight >= 0.0,
+          "relaxed_slack_weight must be >= 0 (0: no relaxed solve)");
+  require(
+      config.fallback_damping_per_s >= 0.0 && config.fallback_damping_per_s * config.dt_s <= 1.0,
+      "fallback_damping_per_s must be in [0, 1 / dt_s]");
+  require(config.velocity_filter_hz >= 0.0 && config.foot_bias_filter_hz >= 0.0,
+          "velocity_filter_hz and foot_bias_filter_hz must be >= 0 (0: unfiltered)");
   require(config.friction_side_fraction >= 0.0 && config.friction_side_fraction < 1.0,
           "friction_side_fraction must be in [0, 1)");
   require(config.support_foot == kRight || config.support_foot == kLeft,

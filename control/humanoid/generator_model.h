@@ -27,6 +27,11 @@ enum class GeneratorKind : std::uint8_t {
 
 const char* generator_kind_name(GeneratorKind kind);
 
+enum class LimitState : std::uint8_t {
+  kReference,  // eq. 4.16 on (phi_ref, phi_dot_ref) against the window around the measured phi
+  kMeasured,   // eq. 4.16 on the measured (phi, phi_dot), as the thesis writes it
+};
+
 // Which QPs a generator copies into its recorder (control/qp QpRecorder, `.qpd` dumps).
 struct DumpSchedule {
   int first_cycles{0};  // record cycles 0 .. first_cycles - 1
@@ -67,6 +72,9 @@ struct GeneratorConfig {
   // p_r = FK(phi_ref) + offset (§4.3.1) when true; else p_r comes in GeneratorIn::hand_ref_W.
   bool hand_ref_from_command{false};
   Vector3 hand_ref_offset_m{0.025, 0.0, 0.0};  // p_hand,off (Table 4.2), world axes
+  // With hand_ref_from_command: the rows eq. 4.8 constrains (y, orientation) take the hands'
+  // pose at the first cycle (the grasp) instead of FK(phi_ref), README.md "Feasibility".
+  bool hold_constrained_hand_rows{true};
 
   // Bounds on the hands' x and z acceleration (the inequality under eq. 4.8) [m/s^2].
   double hand_acc_x_min_m_s2{-2.0}, hand_acc_x_max_m_s2{2.0};
@@ -89,6 +97,23 @@ struct GeneratorConfig {
   // Joint-acceleration bounds, eq. 4.16 (mu_p [1/s^2], mu_v [1/s]).
   double limit_position_gain_per_s2{400.0};
   double limit_velocity_gain_per_s{40.0};
+  // The state eq. 4.16 is evaluated on (README.md, "Feasibility"): the reference the generator
+  // integrates (phi_ref, phi_dot_ref), or the measured phi, phi_dot (the thesis' literal form).
+  LimitState limit_state{LimitState::kReference};
+
+  // Feasibility (README.md, "Feasibility"). When the exact QP fails, it is solved again with the
+  // 8 rows of eq. 4.8 softened by a slack penalised w |s|^2 (everything else stays hard);
+  // 0: no second solve.
+  double relaxed_slack_weight{1.0e6};  // w [1 / (m/s^2)^2]
+  // When no QP is solved: phi_ddot = -k phi_dot_ref clipped into eq. 4.16, which brakes the
+  // reference to rest; 0: phi_ddot = 0, which keeps phi_dot_ref (the reference drifts).
+  double fallback_damping_per_s{20.0};
+  // First-order low-pass (cut-off [Hz]) on the measured phi_dot before any term uses it;
+  // 0: unfiltered.
+  double velocity_filter_hz{0.0};
+  // First-order low-pass (cut-off [Hz]) on the velocity part M_vir Jdot* phi_dot of the foot
+  // force estimate (eq. 4.11-4.12); 0: unfiltered.
+  double foot_bias_filter_hz{0.0};
   // Joint servo gains P of eq. 4.13 [N m/rad], one per joint; empty: tau_max / 0.05 rad.
   Eigen::VectorXd servo_gain_Nm_per_rad;
 

@@ -38,6 +38,23 @@ void joint_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi, Con
   }
 }
 
+void reference_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi,
+                                   ConstVecRef phi_ref, ConstVecRef phi_dot_ref, VecRef lb,
+                                   VecRef ub) {
+  const double mu_p = model.config.limit_position_gain_per_s2;
+  const double mu_v = model.config.limit_velocity_gain_per_s;
+  for (int j = 0; j < model.n; ++j) {
+    double lo = 0.0, hi = 0.0;
+    position_window(model, j, phi[j], &lo, &hi);
+    const double v_max = model.velocity_max[j];
+    double l = std::max(mu_p * (lo - phi_ref[j]), mu_v * (-v_max - phi_dot_ref[j]));
+    double u = std::min(mu_p * (hi - phi_ref[j]), mu_v * (v_max - phi_dot_ref[j]));
+    if (l > u) std::swap(l, u);
+    lb[j] = l;
+    ub[j] = u;
+  }
+}
+
 void integrate_reference(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_ddot,
                          VecRef phi_ref, VecRef phi_dot_ref) {
   const double dt = model.config.dt_s;

@@ -22,6 +22,17 @@ using VecRef = Eigen::Ref<Eigen::VectorXd>;
 void joint_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_dot,
                                VecRef lb, VecRef ub);
 
+// Eq. 4.16 on the state phi_ddot actually integrates: the reference (phi_ref, phi_dot_ref),
+// against the same window of eq. 4.14-4.15 around the measured phi. The limit of eq. 4.14 is on
+// phi_ref, so the distance left is window - phi_ref: with the reference at the window's edge
+// (the servo at full torque) the bound toward more torque is 0, where the measured form still
+// allowed mu_p tau_max / P and left the clamp to cut the QP's answer. Every interval is
+// non-empty (ordered when the state is outside), and it holds phi_ddot = 0 whenever the
+// reference is inside its window and speed limit, whatever the measured phi_dot does.
+void reference_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi,
+                                   ConstVecRef phi_ref, ConstVecRef phi_dot_ref, VecRef lb,
+                                   VecRef ub);
+
 // Integrates phi_ddot twice into the servo reference (semi-implicit Euler) and clamps the
 // reference into the window of eq. 4.14-4.15; a clamped joint's reference velocity becomes the
 // clamped step over dt (no wind-up). phi is the measured position.

@@ -6,7 +6,7 @@
 //                 other sole: J phi_ddot + J_dot phi_dot = -k_v J phi_dot (held on the floor)
 //                 [cone] f_foot(phi_ddot) = sum_i rho_i beta_i                  (eq. 4.9)
 //   rows          hand x, z acceleration bounds; [not cone] friction, eq. 4.10-4.11
-//   bounds        phi_ddot within eq. 4.16; [cone] rho >= 0
+//   bounds        phi_ddot within eq. 4.16 (on config.limit_state); [cone] rho >= 0
 // H is factorised by StructuredHessianFactor from (H*, sqrt(w1) N, C) without forming it; H is
 // formed as well, because the solver reads it for the objective and the KKT check.
 #include <cmath>
@@ -23,6 +23,15 @@ constexpr int kBc[4] = {1, 3, 4, 5};  // B_c: y and the orientation rows
 constexpr int kBo[2] = {0, 2};        // B_O: x and z
 
 }  // namespace
+
+void joint_bounds(const GeneratorModel& model, const GeneratorData& data, ConstVecRef phi,
+                  VecRef lb, VecRef ub) {
+  if (model.config.limit_state == LimitState::kReference) {
+    reference_acceleration_bounds(model, phi, data.phi_ref, data.phi_dot_ref, lb, ub);
+  } else {
+    joint_acceleration_bounds(model, phi, data.qd, lb, ub);
+  }
+}
 
 void assemble_qp(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& in) {
   const GeneratorConfig& cfg = model.config;
@@ -116,7 +125,7 @@ void assemble_qp(const GeneratorModel& model, GeneratorData& data, const Generat
   }
 
   // Bounds: eq. 4.16 (the cone coefficients' [0, inf) were written once).
-  joint_acceleration_bounds(model, in.q.tail(n), data.qd, data.lb.head(n), data.ub.head(n));
+  joint_bounds(model, data, in.q.tail(n), data.lb.head(n), data.ub.head(n));
 }
 
 }  // namespace moth::control::humanoid::detail

@@ -1,5 +1,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "control/humanoid/generator_detail.h"
 #include "control/rbd/free_floating.h"
@@ -33,6 +35,11 @@ void hand_refs_from_command(const GeneratorModel& model, GeneratorData& data, co
         rbd::compose(ref_sole_inv, data.rbd_ref.oMf[u(model.hand_frame[u(h)])]);
     out.hand_ref_W[u(h)] = rbd::compose(data.rbd.oMf[u(sole)], sole_hand);
     out.hand_ref_W[u(h)].p += model.config.hand_ref_offset_m;
+    if (model.config.hold_constrained_hand_rows) {
+      if (data.cycle == 0) data.hand_grasp_W[u(h)] = data.rbd.oMf[u(model.hand_frame[u(h)])];
+      out.hand_ref_W[u(h)].p.y() = data.hand_grasp_W[u(h)].p.y();
+      out.hand_ref_W[u(h)].R = data.hand_grasp_W[u(h)].R;
+    }
   }
 }
 
@@ -50,6 +57,11 @@ void weight_shares(const GeneratorModel& model, const GeneratorData& data, doubl
   share[kRight] = 1.0 - s_left;
 }
 
+// Gain of a first-order low-pass with cut-off f_c sampled at dt: y += a (x - y).
+double low_pass_gain(double cutoff_hz, double dt_s) {
+  return 1.0 - std::exp(-2.0 * std::numbers::pi * cutoff_hz * dt_s);
+}
+
 }  // namespace
 
 bool compute_terms(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& in,
@@ -57,7 +69,15 @@ bool compute_terms(const GeneratorModel& model, GeneratorData& data, const Gener
   const rbd::Model& robot = model.robot;
   const GeneratorConfig& cfg = model.config;
   const int n = model.n;
-  data.qd = in.v.tail(n);
+  // One velocity for every term (dynamics, J_dot phi_dot, p_ddot_d, the foot estimate): the
+  // measured one, low-passed if configured (the P servo's vibration is not the motion).
+  if (cfg.velocity_filter_hz > 0.0) {
+    const double a = low_pass_gain(cfg.velocity_filter_hz, cfg.dt_s);
+    data.qd_filtered += a * (in.v.tail(n) - data.qd_filtered);
+    data.qd = data.qd_filtered;
+  } else {
+    data.qd = in.v.tail(n);
+  }
   if (rbd::free_floating_dynamics(robot, data.rbd, in.q, data.qd) != rbd::Status::kOk) {
     return false;
   }
@@ -77,7 +97,13 @@ bool compute_terms(const GeneratorModel& model, GeneratorData& data, const Gener
     rbd::generalized_jacobian(robot, data.rbd, model.sole_frame[u(f)], data.J_scratch, jdot);
     const double m_vir = robot.virtual_masses[u(model.foot_vm[u(f)])].mass_kg;
     data.A_foot[u(f)] = -m_vir * data.J_scratch.topRows<3>();
-    data.b_foot[u(f)] = share[f] * (up_weight - hand_load) - m_vir * jdot.head<3>();
+    Vector3& jdot_qd = data.foot_bias_filtered[u(f)];
+    if (cfg.foot_bias_filter_hz > 0.0 && data.cycle > 0) {
+      jdot_qd += low_pass_gain(cfg.foot_bias_filter_hz, cfg.dt_s) * (jdot.head<3>() - jdot_qd);
+    } else {
+      jdot_qd = jdot.head<3>();
+    }
+    data.b_foot[u(f)] = share[f] * (up_weight - hand_load) - m_vir * jdot_qd;
   }
 
   rbd::support_kinematics(robot, data.rbd, model.sole_frame[u(model.support)]);

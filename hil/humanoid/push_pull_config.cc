@@ -118,6 +118,19 @@ void read_generator(Map& g, PushPullRobotConfig& robot, double period_s) {
   const double acc = g.number_or("hand_acc_bound_m_s2", 2.0, Range::positive());
   c.hand_acc_x_min_m_s2 = c.hand_acc_z_min_m_s2 = -acc;
   c.hand_acc_x_max_m_s2 = c.hand_acc_z_max_m_s2 = acc;
+  c.hold_constrained_hand_rows =
+      g.boolean_or("hold_constrained_hand_rows", c.hold_constrained_hand_rows);
+  c.limit_state = g.choice_or("limit_state", "reference", {"reference", "measured"}) == "reference"
+                      ? hum::LimitState::kReference
+                      : hum::LimitState::kMeasured;
+  c.relaxed_slack_weight =
+      g.number_or("relaxed_slack_weight", c.relaxed_slack_weight, Range::non_negative());
+  c.fallback_damping_per_s = g.number_or("fallback_damping_per_s", c.fallback_damping_per_s,
+                                         Range::closed(0.0, 1.0 / period_s));
+  c.velocity_filter_hz =
+      g.number_or("velocity_filter_hz", c.velocity_filter_hz, Range::non_negative());
+  c.foot_bias_filter_hz =
+      g.number_or("foot_bias_filter_hz", c.foot_bias_filter_hz, Range::non_negative());
   robot.velocity_from_reference =
       g.choice_or("joint_velocity", "measured", {"measured", "reference"}) == "reference";
   c.support_foot =

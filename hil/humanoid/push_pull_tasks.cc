@@ -68,6 +68,7 @@ void GeneratorTask::configure(rt::TaskSetup& setup) {
   status_ = setup.signals.add(p + "qp_status");
   iterations_ = setup.signals.add(p + "qp_iterations");
   step_us_ = setup.signals.add(p + "generator_us");
+  settle_world(shared_, setup.period_s);
   // One step on the settled sensors sizes whatever the first (cold) cycle sizes and starts the
   // generator (its posture phi_0 is the settled one). Its reference then continues from the
   // servo reference the plant holds (q0), not from the measured phi: a P servo holds the robot
@@ -83,6 +84,7 @@ void GeneratorTask::configure(rt::TaskSetup& setup) {
     shadow_->failures_before_run = shadow_->out.failures;
   }
   ch.failures_before_run = ch.out.failures;
+  ch.relaxed_before_run = ch.out.relaxed_count;
 }
 
 rt::Status GeneratorTask::step(const rt::CycleTime& /*time*/) noexcept {
@@ -182,18 +184,25 @@ void PlantTask::configure(rt::TaskSetup& setup) {
                            "object_tilt_rad"};
   for (std::size_t i = 0; i < 7; ++i) object_[i] = setup.signals.add(object[i]);
   step_us_ = setup.signals.add("plant_us");
-  // Settle: the robots on their soles with phi_ref = q0, the welds taking the hands' load. ODE
-  // sizes its step and contact arenas in the first steps (plant/ode/README.md), so after this
-  // the cycle's steps allocate nothing.
-  // QuickStep shuffles its constraint rows with ODE's process-wide random generator; seeding it
-  // here makes two stepped runs in one process (tests, moth bench) identical, as stepped runs
-  // must be (rt/README.md).
-  dRandSetSeed(0);
-  const int settle_steps =
-      std::max(30, static_cast<int>(std::lround(shared_.model.settle_s / dt_s_)));
-  for (int k = 0; k < settle_steps; ++k) world.step(dt_s_);
-  latch();
+  settle_world(shared_, dt_s_);
   log();
+}
+
+void settle_world(PushPullShared& shared, double dt_s) {
+  if (shared.settled) return;
+  // ODE sizes its step and contact arenas in the first steps (plant/ode/README.md), so after
+  // this the cycle's steps allocate nothing. QuickStep shuffles its constraint rows with ODE's
+  // process-wide random generator; seeding it here makes two stepped runs in one process
+  // (tests, moth bench) identical, as stepped runs must be (rt/README.md).
+  dRandSetSeed(0);
+  ode::PushPullWorld& world = *shared.world;
+  const int settle_steps =
+      std::max(30, static_cast<int>(std::lround(shared.model.settle_s / dt_s)));
+  for (int k = 0; k < settle_steps; ++k) world.step(dt_s);
+  for (std::size_t r = 0; r < world.robot_count(); ++r) {
+    latch_sensors(world.robot_data(r), shared.channels[r]->sensors);
+  }
+  shared.settled = true;
 }
 
 void latch_sensors(const ode::RobotData& d, hum::GeneratorIn& in) noexcept {
@@ -360,15 +369,18 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
   metrics.set("max_abs_norm_torque", max_norm);
   rt::HistogramSnapshot all;
   std::uint64_t failures = 0;
+  std::uint64_t relaxed = 0;
   for (std::size_t r = 0; r < robots_.size(); ++r) {
     const RobotChannel& ch = *shared_.channels[r];
     merge(all, ch.timer.histogram());
     failures += ch.out.failures - ch.failures_before_run;
+    relaxed += ch.out.relaxed_count - ch.relaxed_before_run;
   }
   const rt::StatsSummary s = rt::summarize(all);
   metrics.set("qp_solve_us_p50", s.p50_ns * 1e-3);
   metrics.set("qp_solve_us_p99", s.p99_ns * 1e-3);
   metrics.set("qp_failures", static_cast<double>(failures));
+  metrics.set("qp_relaxed", static_cast<double>(relaxed));
   const rt::StatsSummary c = rt::summarize(control_cycle_);
   metrics.set("control_cycle_us_p50", c.p50_ns * 1e-3);
   metrics.set("control_cycle_us_p99", c.p99_ns * 1e-3);

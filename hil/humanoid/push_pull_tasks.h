@@ -58,7 +58,8 @@ struct RobotChannel {
   control::humanoid::GeneratorOut out;     // the generator's last output (metrics, logs)
   Eigen::VectorXd phi_ref;                 // written by the generator, read by the plant
   bool phi_ref_written{false};             // false: the plant holds q0
-  std::uint64_t failures_before_run{0};    // solver failures of the configure-time step
+  std::uint64_t failures_before_run{0};    // fallback cycles of the configure-time step
+  std::uint64_t relaxed_before_run{0};     // relaxed-QP cycles of the configure-time step
   StepTimer timer;                         // the generator's step (the QP included)
   // The servo demand of eq. 4.13 at the plant's step, P (phi_ref - phi) / tau_max, before the
   // plant's clamp (written by the plant each cycle): what the reference clamp of eq. 4.14 bounds.
@@ -73,7 +74,13 @@ struct PushPullShared {
   std::vector<control::humanoid::GeneratorModel> generators;  // one per robot, world order
   std::vector<std::unique_ptr<RobotChannel>> channels;
   StepTimer plant_timer;
+  bool settled{false};  // settle_world has run (the first task to configure runs it)
 };
+
+// The robots settled on their soles with phi_ref = q0 for settle_s, the welds taking the hands'
+// load, and the sensors latched into every channel. Once: the generators' configure-time step
+// needs settled sensors (its phi_0, the hands' grasp pose) and they configure before the plant.
+void settle_world(PushPullShared& shared, double dt_s);
 
 class GeneratorTask final : public rt::Task {
  public:

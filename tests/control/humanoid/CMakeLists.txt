@@ -7,3 +7,5 @@ moth_add_test(control_humanoid_alloc_test SOURCES alloc_test.cc
               LIBS moth_control_humanoid moth_rt_core LABELS unit)
 moth_add_test(control_humanoid_dump_test SOURCES dump_test.cc
               LIBS moth_control_humanoid LABELS unit)
+moth_add_test(control_humanoid_feasibility_test SOURCES feasibility_test.cc
+              LIBS moth_control_humanoid LABELS unit)

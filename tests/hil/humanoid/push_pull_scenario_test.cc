@@ -48,6 +48,21 @@ TEST(PushPullScenario, TwoRobotsRunWithoutAllocatingAndReportTheMetrics) {
   }
 }
 
+// The first second of push-1robot (stepped, deterministic), where the hands load up
+// (control/humanoid/README.md, "Feasibility"): before the feasibility work the QP failed in 380
+// of 1001 cycles, the feet slipped 4.6 cm and Cond reached -0.02 N; now 51 cycles end in the
+// braking fallback, 100 in the relaxed QP, the feet slip 1.1 cm and Cond stays above 24 N.
+TEST(PushPullScenario, PushOneRobotFirstSecondRarelyFallsBack) {
+  const RunOutcome run = run_file(shipped("push-1robot.yaml"), 1.0);
+  humanoid_test::print_metrics("push-1robot", run);
+  expect_clean(run);
+  const double cycles = static_cast<double>(run.result.cycles);
+  EXPECT_LT(run.metrics.at("qp_failures"), 0.1 * cycles);
+  EXPECT_LT(run.metrics.at("qp_failures") + run.metrics.at("qp_relaxed"), 0.2 * cycles);
+  EXPECT_GT(run.metrics.at("min_cond_push_N"), 0.0);
+  EXPECT_LT(run.metrics.at("push_foot_slip_m"), 0.02);
+}
+
 TEST(PushPullScenario, SignalsCoverTheThesisFigures) {
   const RunOutcome run = run_file(shipped("push-pull-2robots-qp.yaml"), 0.05);
   const auto& names = run.signal_names;
