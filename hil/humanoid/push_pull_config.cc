@@ -120,6 +120,10 @@ void read_generator(Map& g, PushPullRobotConfig& robot, double period_s) {
   c.hand_acc_x_max_m_s2 = c.hand_acc_z_max_m_s2 = acc;
   c.hold_constrained_hand_rows =
       g.boolean_or("hold_constrained_hand_rows", c.hold_constrained_hand_rows);
+  c.limit_position_gain_per_s2 =
+      g.number_or("limit_position_gain_per_s2", c.limit_position_gain_per_s2, Range::positive());
+  c.limit_velocity_gain_per_s =
+      g.number_or("limit_velocity_gain_per_s", c.limit_velocity_gain_per_s, Range::positive());
   c.limit_state = g.choice_or("limit_state", "reference", {"reference", "measured"}) == "reference"
                       ? hum::LimitState::kReference
                       : hum::LimitState::kMeasured;
