@@ -24,18 +24,8 @@ void position_window(const GeneratorModel& m, int j, double phi, double* lo, dou
 
 void joint_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_dot,
                                VecRef lb, VecRef ub) {
-  const double mu_p = model.config.limit_position_gain_per_s2;
-  const double mu_v = model.config.limit_velocity_gain_per_s;
-  for (int j = 0; j < model.n; ++j) {
-    double lo = 0.0, hi = 0.0;
-    position_window(model, j, phi[j], &lo, &hi);
-    const double v_max = model.velocity_max[j];
-    double l = std::max(mu_p * (lo - phi[j]), mu_v * (-v_max - phi_dot[j]));
-    double u = std::min(mu_p * (hi - phi[j]), mu_v * (v_max - phi_dot[j]));
-    if (l > u) std::swap(l, u);
-    lb[j] = l;
-    ub[j] = u;
-  }
+  // Eq. 4.16 on the measured state is the reference form with the reference at the measurement.
+  reference_acceleration_bounds(model, phi, phi, phi_dot, lb, ub);
 }
 
 void reference_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi,
