@@ -111,6 +111,11 @@ class Console {
                          "create participant (is the DDS configuration, --dds-config or "
                          "CYCLONEDDS_URI, readable and valid?)");
     hil::dds::UniqueQos stream(hil::dds::state_stream_qos());
+    // The force is RELIABLE (KEEP_LAST 1, so a write never blocks): best-effort readers (the
+    // run's) still match, and the zero force left behind on quitting reaches every reliable
+    // reader before the participant goes, instead of being lost with the last UDP datagram.
+    hil::dds::UniqueQos command(hil::dds::state_stream_qos());
+    dds_qset_reliability(command.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
     const auto topic = [&](const dds_topic_descriptor_t& d, const std::string& ros_name) {
       return check(dds_create_topic(participant_, &d, hil::dds::dds_topic_name(ros_name).c_str(),
                                     nullptr, nullptr),
@@ -119,7 +124,7 @@ class Console {
     writer_ =
         check(dds_create_writer(participant_,
                                 topic(geometry_msgs_msg_dds__WrenchStamped__desc, o.wrench_topic),
-                                stream.get(), nullptr),
+                                command.get(), nullptr),
               "create writer " + o.wrench_topic);
     pose_ =
         check(dds_create_reader(participant_,
@@ -195,6 +200,7 @@ class Console {
     }
     command_ = ForceCommand{};
     publish(wall_s());  // leave a zero force behind
+    dds_wait_for_acks(writer_, DDS_SECS(1));
     write_out("\x1b[?25h\r\n");
     return 0;
   }

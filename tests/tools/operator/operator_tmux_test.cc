@@ -53,10 +53,13 @@ class MothOperator : public ::testing::Test {
     auto topic = [&](const dds_topic_descriptor_t& d, const char* ros) {
       return dds_create_topic(participant_, &d, dds(ros).c_str(), nullptr, nullptr);
     };
+    // Reliable, so the zero force the console leaves on quitting cannot be lost.
+    moth::hil::dds::UniqueQos reliable(moth::hil::dds::state_stream_qos());
+    dds_qset_reliability(reliable.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
     force_ = dds_create_reader(
         participant_,
         topic(geometry_msgs_msg_dds__WrenchStamped__desc, moth::tools::op::kOperatorWrenchTopic),
-        stream.get(), nullptr);
+        reliable.get(), nullptr);
     pose_ = dds_create_writer(
         participant_,
         topic(geometry_msgs_msg_dds__PoseStamped__desc, moth::tools::op::kSlavePoseTopic),
