@@ -66,7 +66,8 @@ int plot(const PlotArgs& args) {
 void add_plot_command(CLI::App& app) {
   auto args = std::make_shared<PlotArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "plot", "Draw the thesis' figures (PNG) of a space HIL run from its log.csv");
+      "plot",
+      "Draw the thesis' figures (PNG) of a space HIL or humanoid push/pull run from its log.csv");
   cmd->add_option("run_dir", args->run_dir, "A folder moth run wrote (summary.json, log.csv)")
       ->required();
   cmd->add_option("--out", args->out_dir, "Where to write the PNG files (default: RUN_DIR)");
