@@ -10,6 +10,17 @@ namespace moth::hil {
 // The kinds (registry.cc: one line each).
 const std::vector<ScenarioKind>& scenario_kinds();
 
+// Kind `combined` (combined_scenario.cc): the tasks of several scenario files in one executive,
+// each part's tasks in its file's order, the parts in the list's order:
+//   kind: combined
+//   duration_s: 10
+//   executive: {...}            # the run's; every part must have the same period
+//   parts: [hils2.yaml, push-pull-2robots-qp.yaml]   # relative to this file
+// A part's own name, duration and executive keys are read and otherwise ignored; a part cannot be
+// combined itself; task names must be unique across the parts (signals and metrics are named
+// after them). The parts share nothing but the cycle: each builds its models as it would alone.
+void build_combined_scenario(config::Map& root, const config::Document& doc, Scenario& out);
+
 // Loads and validates a scenario file: the common keys, then the kind's builder, then unknown
 // keys. Throws config::ConfigError listing every problem (file:line:col: key: expected ...).
 Scenario load_scenario(const std::string& path);

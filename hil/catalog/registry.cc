@@ -16,6 +16,8 @@ const std::vector<ScenarioKind>& scenario_kinds() {
        "teleoperated massive-payload HIL (thesis 2.4-2.5): operator, delay line, slave arm, rig"},
       {"push_pull", &build_push_pull_scenario,
        "humanoids pushing/pulling a heavy box in ODE (thesis 3.3, 4.3): QP, QP w/o JT, cone, PD"},
+      {"combined", &build_combined_scenario,
+       "several scenario files in one executive (e.g. the space HIL chain and two humanoids)"},
   };
   return kinds;
 }

@@ -110,6 +110,7 @@ class PlantTask final : public rt::Task {
  public:
   PlantTask(const DemoModel& model, DemoChannel& channel) : model_(model), channel_(channel) {}
   const char* name() const noexcept override { return "plant"; }
+  [[nodiscard]] bool stands_in_for_hardware() const noexcept override { return true; }
   void configure(rt::TaskSetup& setup) override {
     dt_s_ = setup.period_s;
     x_ = setup.signals.add("x_m");

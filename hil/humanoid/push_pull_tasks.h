@@ -123,6 +123,7 @@ class PlantTask final : public rt::Task {
  public:
   explicit PlantTask(PushPullShared& shared) : shared_(shared) {}
   [[nodiscard]] const char* name() const noexcept override { return "plant"; }
+  [[nodiscard]] bool stands_in_for_hardware() const noexcept override { return true; }
   // Settles the world (model.settle_s with phi_ref = q0) and latches the first sensors.
   void configure(rt::TaskSetup& setup) override;
   rt::Status step(const rt::CycleTime& time) noexcept override;

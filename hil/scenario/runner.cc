@@ -142,6 +142,11 @@ RunOutcome run_scenario(Scenario& scenario, const RunOptions& options) {
   for (const auto& task : scenario.tasks) task->report(outcome.metrics);
   outcome.wakeup_latency = rt::summarize(executive.stats().wakeup_latency);
   outcome.compute_time = rt::summarize(executive.stats().compute_time);
+  outcome.control_time = rt::summarize(executive.stats().control_time);
+  for (std::size_t i = 0; i < scenario.tasks.size(); ++i) {
+    outcome.task_time.emplace_back(scenario.tasks[i]->name(),
+                                   rt::summarize(executive.stats().task_time[i]));
+  }
   outcome.overruns = executive.stats().overruns.load();
   outcome.missed_slots = executive.stats().missed_slots.load();
 

@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hil/scenario/scenario.h"
@@ -42,6 +43,9 @@ struct RunOutcome {
   std::vector<rt::SignalRow> rows;  // only with keep_rows
   rt::StatsSummary wakeup_latency{};
   rt::StatsSummary compute_time{};
+  // Running cycles: each task's step (task order), and every task but the hardware stand-ins.
+  std::vector<std::pair<std::string, rt::StatsSummary>> task_time;
+  rt::StatsSummary control_time{};
   std::uint64_t overruns{};
   std::uint64_t missed_slots{};
 

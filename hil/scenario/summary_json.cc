@@ -87,6 +87,13 @@ std::string summary_json(const Scenario& scenario, const rt::ExecutiveConfig& co
   out << "  \"stats\": {\n";
   out << "    \"wakeup_latency\": " << stats(outcome.wakeup_latency) << ",\n";
   out << "    \"compute_time\": " << stats(outcome.compute_time) << ",\n";
+  out << "    \"control_time\": " << stats(outcome.control_time) << ",\n";
+  out << "    \"task_time\": {";
+  for (std::size_t i = 0; i < outcome.task_time.size(); ++i) {
+    out << (i ? ", " : "") << quote(outcome.task_time[i].first) << ": "
+        << stats(outcome.task_time[i].second);
+  }
+  out << "},\n";
   out << "    \"overruns\": " << outcome.overruns << ",\n";
   out << "    \"missed_slots\": " << outcome.missed_slots << ",\n";
   out << "    \"rows_logged\": " << r.rows_logged << ",\n";

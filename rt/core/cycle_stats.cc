@@ -38,6 +38,8 @@ void CycleStats::record_cycle(std::int64_t wakeup_latency_ns, std::int64_t compu
 void CycleStats::reset() noexcept {
   wakeup_latency.reset();
   compute_time.reset();
+  control_time.reset();
+  for (std::size_t i = 0; i < task_count; ++i) task_time[i].reset();
   cycles.store(0, kRelaxed);
   overruns.store(0, kRelaxed);
   missed_slots.store(0, kRelaxed);

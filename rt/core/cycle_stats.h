@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "rt/core/histogram.h"
@@ -13,6 +14,12 @@ namespace moth::rt {
 struct CycleStats {
   LogHistogram wakeup_latency;                 // actual wake-up minus deadline [ns]
   LogHistogram compute_time;                   // wake-up to end of the cycle's work [ns]
+  // Running cycles only: each task's step() [ns], in task order (sized by the executive before
+  // the loop), and the sum over the tasks that do not stand in for hardware (Task::
+  // stands_in_for_hardware), the cycle's cost once a rig replaces the simulated plant.
+  std::unique_ptr<LogHistogram[]> task_time;
+  std::size_t task_count{0};
+  LogHistogram control_time;
   std::atomic<std::uint64_t> cycles{0};        // cycles run
   std::atomic<std::uint64_t> overruns{0};      // cycles whose work ran past the next deadline
   std::atomic<std::uint64_t> missed_slots{0};  // periods skipped by the 'skip' overrun policy

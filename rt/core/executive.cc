@@ -11,6 +11,9 @@ namespace moth::rt {
 
 Executive::Executive(const ExecutiveConfig& config, std::vector<Task*> tasks)
     : config_(config), tasks_(std::move(tasks)), stats_(std::make_unique<CycleStats>()) {
+  stats_->task_count = tasks_.size();
+  stats_->task_time = std::make_unique<LogHistogram[]>(tasks_.size());
+  for (Task* task : tasks_) hardware_stand_in_.push_back(task->stands_in_for_hardware());
   if (config_.period_ns <= 0) throw std::invalid_argument("executive: period must be positive");
   if (config_.log_every_n_cycles < 1) config_.log_every_n_cycles = 1;
   if (!(config_.row_buffer_s > 0.0)) {
@@ -133,12 +136,20 @@ void Executive::cycle_thread_main() {
         }
       }
       if (!fault_latched_) {
-        for (Task* task : tasks_) {
-          if (task->step(time) != Status::kOk) {
-            latch_fault(time, task->name(), task->fault_reason());
+        std::int64_t before_ns = monotonic_now_ns();
+        std::int64_t control_ns = 0;
+        for (std::size_t i = 0; i < tasks_.size(); ++i) {
+          const Status status = tasks_[i]->step(time);
+          const std::int64_t after_ns = monotonic_now_ns();
+          stats_->task_time[i].record(after_ns - before_ns);
+          if (!hardware_stand_in_[i]) control_ns += after_ns - before_ns;
+          before_ns = after_ns;
+          if (status != Status::kOk) {
+            latch_fault(time, tasks_[i]->name(), tasks_[i]->fault_reason());
             break;
           }
         }
+        stats_->control_time.record(control_ns);
       }
       if (fault_latched_) {
         apply(Event::kFault);

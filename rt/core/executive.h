@@ -121,6 +121,7 @@ class Executive {
 
   ExecutiveConfig config_;
   std::vector<Task*> tasks_;
+  std::vector<bool> hardware_stand_in_;  // per task, fixed at construction
   SignalRegistry signals_;
   std::unique_ptr<CycleStats> stats_;
   InputRegistry inputs_;

@@ -66,6 +66,10 @@ class Task {
   virtual void stop(const CycleTime& /*time*/) noexcept {}
   virtual void report(Metrics& /*metrics*/) const {}
 
+  // True for a task that stands in for hardware (a simulated plant the rig would replace). The
+  // executive leaves its step time out of control_time: what the cycle costs on the rig.
+  [[nodiscard]] virtual bool stands_in_for_hardware() const noexcept { return false; }
+
   // Why the last start/step returned kFault. Fixed storage; valid until the next call.
   [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
 

@@ -37,7 +37,7 @@ double metric_or(const rt::Metrics& m, const std::string& key, double fallback =
 }
 
 void print_times(const char* label, double p50, double p99, double p999, double max) {
-  std::printf("  %-34s p50 %8.1f us  p99 %8.1f us  p99.9 %8.1f us  max %8.1f us\n", label, p50, p99,
+  std::printf("  %-38s p50 %8.1f us  p99 %8.1f us  p99.9 %8.1f us  max %8.1f us\n", label, p50, p99,
               p999, max);
 }
 
@@ -47,26 +47,23 @@ int bench_cycle(const HumanoidBenchArgs& args) {
   std::printf("moth bench cycle %s: %llu cycles, stepped, state %s%s\n", scenario.name.c_str(),
               static_cast<unsigned long long>(run.result.cycles),
               run.result.fault.empty() ? "ok" : "fault: ", run.result.fault.c_str());
-  std::printf("compute time per task:\n");
-  for (const auto& task : scenario.tasks) {
-    const std::string key = std::string("task_") + task->name() + "_us_";
-    if (!run.metrics.has(key + "p50")) continue;
-    print_times(task->name(), run.metrics.at(key + "p50"), run.metrics.at(key + "p99"),
-                run.metrics.at(key + "p999"), run.metrics.at(key + "max"));
+  const auto us = [](const rt::StatsSummary& t, const char* label) {
+    print_times(label, t.p50_ns * 1e-3, t.p99_ns * 1e-3, t.p999_ns * 1e-3, t.max_ns * 1e-3);
+  };
+  std::printf(
+      "compute time per task (step() as the executive timed it; * stands in for "
+      "hardware):\n");
+  for (std::size_t i = 0; i < run.task_time.size(); ++i) {
+    const std::string label =
+        run.task_time[i].first + (scenario.tasks[i]->stands_in_for_hardware() ? " *" : "");
+    us(run.task_time[i].second, label.c_str());
   }
   std::printf("per cycle:\n");
-  if (run.metrics.has("control_cycle_us_p50")) {
-    print_times("every task but the ODE plant", run.metrics.at("control_cycle_us_p50"),
-                run.metrics.at("control_cycle_us_p99"), run.metrics.at("control_cycle_us_p999"),
-                run.metrics.at("control_cycle_us_max"));
-  }
-  const rt::StatsSummary& c = run.compute_time;
-  print_times("whole cycle (executive)", c.p50_ns * 1e-3, c.p99_ns * 1e-3, c.p999_ns * 1e-3,
-              c.max_ns * 1e-3);
-  if (run.metrics.has("real_time_factor")) {
-    std::printf("  real-time factor (stepped, plant included): %.2f\n",
-                run.metrics.at("real_time_factor"));
-  }
+  us(run.control_time, "every task but the hardware stand-ins");
+  us(run.compute_time, "whole cycle (executive)");
+  const double wall_s = run.result.wall_time_s;
+  std::printf("  real-time factor (stepped, stand-ins included): %.2f\n",
+              wall_s > 0.0 ? run.result.sim_time_s / wall_s : 0.0);
   return run.result.fault.empty() ? 0 : 1;
 }
 

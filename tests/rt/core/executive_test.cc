@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rt/core/alloc_guard.h"
+#include "rt/core/cycle_stats.h"
 
 namespace moth::rt {
 namespace {
@@ -121,6 +122,44 @@ TEST(Executive, SteppedRunStepsExactlyDurationOverPeriodCycles) {
   // x = a t^2 / 2 with the semi-implicit Euler sum: a dt^2 n(n+1)/2.
   const double n = 2000;
   EXPECT_NEAR(rows.rows[1999].values[0], 1e-6 * n * (n + 1) / 2, 1e-12);
+}
+
+// Spins for a fixed time per step and says it stands in for hardware (a simulated plant).
+class SpinningPlantTask final : public Task {
+ public:
+  const char* name() const noexcept override { return "plant"; }
+  void configure(TaskSetup&) override {}
+  Status step(const CycleTime&) noexcept override {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+    return Status::kOk;
+  }
+  bool stands_in_for_hardware() const noexcept override { return true; }
+};
+
+TEST(Executive, TimesEachTaskAndLeavesHardwareStandInsOutOfTheControlTime) {
+  CountingTask control;
+  SpinningPlantTask plant;
+  Executive exec(stepped(0.05), {&control, &plant});
+  exec.configure();
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
+  ASSERT_EQ(r.state, State::kStopped);
+  const CycleStats& stats = exec.stats();
+  ASSERT_EQ(stats.task_count, 2u);
+  // Running cycles only (the three stopping cycles are not steps).
+  EXPECT_EQ(summarize(stats.task_time[0]).count, 50u);
+  EXPECT_EQ(summarize(stats.task_time[1]).count, 50u);
+  EXPECT_EQ(summarize(stats.control_time).count, 50u);
+  // The plant spins >= 2 ms every step. The control time is the counting task's alone, cycle by
+  // cycle, so the two histograms are the same: same quantiles, same maximum.
+  EXPECT_GE(summarize(stats.task_time[1]).p50_ns, 2e6 * 0.95);  // bins are 4.7 % wide
+  const StatsSummary control_time = summarize(stats.control_time);
+  const StatsSummary counting_time = summarize(stats.task_time[0]);
+  EXPECT_EQ(control_time.p50_ns, counting_time.p50_ns);
+  EXPECT_EQ(control_time.p99_ns, counting_time.p99_ns);
+  EXPECT_EQ(control_time.max_ns, counting_time.max_ns);
 }
 
 TEST(Executive, NoAllocationOnTheCycleThreadAfterStart) {
