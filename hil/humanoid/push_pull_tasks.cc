@@ -156,6 +156,8 @@ void PlantTask::configure(rt::TaskSetup& setup) {
     for (const std::string& j : joints) {
       s.phi_ref.push_back(setup.signals.add(p + "phi_ref_" + j + "_rad"));
     }
+    for (const std::string& j : joints)
+      s.tau_norm.push_back(setup.signals.add(p + "tau_norm_" + j));
     const char* parts[4] = {"r_hand", "l_hand", "r_foot", "l_foot"};
     for (std::size_t k = 0; k < 4; ++k) {
       for (int a = 0; a < 3; ++a) {
@@ -278,10 +280,11 @@ rt::Status PlantTask::step(const rt::CycleTime& /*time*/) noexcept {
     double max = 0.0, sum = 0.0;
     const auto n = d.q_rad.size();
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double demand = std::abs(servo.gain_Nm_per_rad(j) * (d.phi_ref_rad(j) - d.q_rad(j))) /
-                            servo.tau_max_Nm(j);
-      max = std::max(max, demand);
-      sum += demand;
+      const double demand =
+          servo.gain_Nm_per_rad(j) * (d.phi_ref_rad(j) - d.q_rad(j)) / servo.tau_max_Nm(j);
+      *signals_[r].tau_norm[static_cast<std::size_t>(j)] = demand;
+      max = std::max(max, std::abs(demand));
+      sum += std::abs(demand);
     }
     ch.norm_torque_max = max;
     ch.norm_torque_mean = n > 0 ? sum / static_cast<double>(n) : 0.0;

@@ -132,6 +132,7 @@ class PlantTask final : public rt::Task {
  private:
   struct RobotSignals {
     std::vector<double*> q, qd, tau, phi_ref;
+    std::vector<double*> tau_norm;  // the servo demand of eq. 4.13 over tau_max, before the clamp
     std::array<double*, 24> wrenches{};   // r_hand, l_hand (world), r_foot, l_foot (sole): f, m
     std::array<double*, 12> positions{};  // r_hand, l_hand, r_sole, l_sole: x y z (world)
     std::array<double*, 3> base{};

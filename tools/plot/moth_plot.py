@@ -53,10 +53,10 @@ sole axes), Cond is eq. (4.18), mu f_FSz - sqrt(f_FSx^2 + f_FSy^2):
   Fig. 4.13 / 4.14  pushing robot's right foot forces and Cond, push_f_r_foot_*, push_cond_r_foot_N
   Fig. 4.15 / 4.16  pulling robot's right foot forces and Cond, pull_f_r_foot_*, pull_cond_r_foot_N
   Fig. 4.17 / 4.18  normalised joint torques of the pushing robot's right arm,
-                    push_tau_n_<joint> [-] for every r_shoulder*/r_elbow/r_wrist*/r_gripper joint
-  Fig. 4.19 / 4.20  the same, pulling robot's right arm (pull_tau_n_*)
+                    push_tau_norm_<joint> [-] for every r_shoulder*/r_elbow/r_wrist*/r_gripper joint
+  Fig. 4.19 / 4.20  the same, pulling robot's right arm (pull_tau_norm_*)
   Fig. 4.21 / 4.22  normalised joint torques of the pushing robot's right leg,
-                    push_tau_n_<joint> for every r_hip*/r_knee/r_ankle* joint
+                    push_tau_norm_<joint> for every r_hip*/r_knee/r_ankle* joint
   Fig. 4.23 / 4.24  the same, pulling robot's right leg
 
 The generator (the figure number of the QP or the PD version, and the caption's "(QP)" or
@@ -322,7 +322,7 @@ def robots_in(header):
 
 
 def limb_joints(header, r, limb):
-    prefix = f"{r}_tau_n_"
+    prefix = f"{r}_tau_norm_"
     joints = [n[len(prefix):] for n in header if n.startswith(prefix)]
     return [j for j in joints if j.startswith("r_") and j[2:].startswith(limb)]
 
@@ -330,9 +330,9 @@ def limb_joints(header, r, limb):
 def torque_panel(header, r, limb, limb_name, figure_number):
     joints = limb_joints(header, r, limb)
     if not joints:
-        raise BadInput(f"no column '{r}_tau_n_r_<{limb_name} joint>' "
+        raise BadInput(f"no column '{r}_tau_norm_r_<{limb_name} joint>' "
                        f"(Fig. {figure_number} needs the {limb_name}'s normalised torques)")
-    lines = [Line(f"{r}_tau_n_{j}", j.replace("_", " "), width=0.7) for j in joints]
+    lines = [Line(f"{r}_tau_norm_{j}", j.replace("_", " "), width=0.7) for j in joints]
     return Panel("normalised joint torque [-]", lines, bounds=(1.0, -1.0), legend_cols=2)
 
 

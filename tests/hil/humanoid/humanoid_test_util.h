@@ -48,6 +48,7 @@ inline RunOutcome run_file(const std::string& path, double duration_s = -1.0,
   Scenario scenario = load_scenario(path);
   RunOptions options;
   options.clock = clock;
+  options.keep_rows = true;
   if (duration_s > 0.0) options.duration_s = duration_s;
   return run_scenario(scenario, options);
 }

@@ -44,6 +44,18 @@ TEST(PushPullScenario, TwoRobotsRunWithoutAllocatingAndReportTheMetrics) {
     EXPECT_GE(run.signal_names.size(), 400u) << name;
     // The reference clamp of eq. 4.14 bounds the servo demand P (phi_ref - phi) by tau_max.
     EXPECT_LE(run.metrics.at("max_abs_norm_torque"), 1.0 + 1e-9) << name;
+    // The logged normalised torques (Figs. 4.17-4.24) are that demand, joint by joint: their
+    // largest magnitude over the run is the metric's.
+    for (const char* role : {"push", "pull"}) {
+      double largest = 0.0;
+      for (const std::string& signal : run.signal_names) {
+        if (signal.rfind(std::string(role) + "_tau_norm_", 0) != 0) continue;
+        for (double v : run.column(signal)) largest = std::max(largest, std::abs(v));
+      }
+      EXPECT_GT(largest, 0.0) << name << ": " << role;
+      EXPECT_NEAR(largest, run.metrics.at(std::string("max_abs_norm_torque_") + role), 1e-12)
+          << name << ": " << role;
+    }
     EXPECT_GT(run.metrics.at("real_time_factor"), 0.0);
   }
 }
@@ -68,9 +80,10 @@ TEST(PushPullScenario, SignalsCoverTheThesisFigures) {
   const auto& names = run.signal_names;
   for (const char* s :
        {"push_q_r_knee_rad", "pull_qd_r_knee_radps", "push_tau_r_knee_Nm",
-        "pull_phi_ref_r_knee_rad", "push_tau_n_r_elbow", "push_f_r_hand_x_N", "pull_m_l_hand_y_Nm",
-        "pull_f_r_foot_z_N", "push_cond_r_foot_N", "pull_cond_est_l_foot_N", "push_p_r_sole_x_m",
-        "object_x_m", "object_pitch_rad", "object_tilt_rad", "plant_us", "control_cycle_us"}) {
+        "pull_phi_ref_r_knee_rad", "push_tau_n_r_elbow", "pull_tau_norm_r_elbow",
+        "push_f_r_hand_x_N", "pull_m_l_hand_y_Nm", "pull_f_r_foot_z_N", "push_cond_r_foot_N",
+        "pull_cond_est_l_foot_N", "push_p_r_sole_x_m", "object_x_m", "object_pitch_rad",
+        "object_tilt_rad", "plant_us", "control_cycle_us"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), s), names.end()) << s;
   }
 }
