@@ -139,6 +139,15 @@ int run(const RunArgs& args) {
   const auto& c = outcome.compute_time;
   std::printf("compute    p50 %.1f us  p99 %.1f us  max %.1f us\n", c.p50_ns * 1e-3,
               c.p99_ns * 1e-3, c.max_ns * 1e-3);
+  bool simulated_plant = false;
+  for (const auto& task : scenario.tasks) simulated_plant |= task->stands_in_for_hardware();
+  if (simulated_plant) {
+    const auto& k = outcome.control_time;
+    std::printf(
+        "control    p50 %.1f us  p99 %.1f us  max %.1f us  (every task but the simulated "
+        "plant)\n",
+        k.p50_ns * 1e-3, k.p99_ns * 1e-3, k.max_ns * 1e-3);
+  }
   std::printf("log        %llu rows, %llu lost; RT allocations %llu%s\n",
               static_cast<unsigned long long>(r.rows_logged),
               static_cast<unsigned long long>(r.rows_lost),
