@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
+#include "hil/config/rig_layout_reader.h"
 #include "hil/space/simulated_rig_backend.h"
 #include "rt/core/alloc_guard.h"
 
@@ -49,6 +51,39 @@ RigCommand command_at(int k) {
   c.table_rate_in_rig = amplitude * w * std::cos(w * t);
   c.arm_velocity_W_mps = c.table_rate_in_rig;
   return c;
+}
+
+// A scenario without `rig: {file: ...}` gets default_space_rig_layout(): it must be the shipped
+// rig file's layout exactly, bus by bus and node by node, or the two descriptions have drifted.
+TEST(FrameRigBackend, TheDefaultLayoutIsTheShippedRigFiles) {
+  config::Document doc =
+      config::Document::load(std::string(MOTH_SOURCE_DIR) + "/config/rig/space-rig.yaml");
+  config::Map root = doc.root();
+  const drivers::rig::RigLayout file = config::read_rig_file(root).layout;
+  root.done();
+  doc.throw_if_errors();
+  const drivers::rig::RigLayout code = default_space_rig_layout();
+  EXPECT_EQ(code.name, file.name);
+  EXPECT_EQ(code.rate_hz, file.rate_hz);
+  EXPECT_EQ(code.budget_percent, file.budget_percent);
+  EXPECT_EQ(code.heartbeat_period_s, file.heartbeat_period_s);
+  ASSERT_EQ(code.buses.size(), file.buses.size());
+  for (std::size_t b = 0; b < code.buses.size(); ++b) {
+    EXPECT_EQ(code.buses[b].name, file.buses[b].name) << b;
+    EXPECT_EQ(code.buses[b].timing.nominal_bps, file.buses[b].timing.nominal_bps) << b;
+    EXPECT_EQ(code.buses[b].timing.data_bps, file.buses[b].timing.data_bps) << b;
+  }
+  ASSERT_EQ(code.nodes.size(), file.nodes.size());
+  for (std::size_t n = 0; n < code.nodes.size(); ++n) {
+    const drivers::rig::NodeSpec &a = code.nodes[n], &b = file.nodes[n];
+    EXPECT_EQ(a.device, b.device) << n;
+    EXPECT_EQ(a.kind, b.kind) << a.device;
+    EXPECT_EQ(a.bus, b.bus) << a.device;
+    EXPECT_EQ(a.node_id, b.node_id) << a.device;
+    EXPECT_EQ(a.command_id, b.command_id) << a.device;
+    EXPECT_EQ(a.sample_ids[0], b.sample_ids[0]) << a.device;
+    EXPECT_EQ(a.sample_ids[1], b.sample_ids[1]) << a.device;
+  }
 }
 
 TEST(FrameRigBackend, TablesBehindFramesMatchTheServoWithTwoCyclesOfTransportDelay) {
