@@ -6,19 +6,14 @@
 #include <vector>
 
 #include "hil/config/reader.h"
+#include "tests/common/temp_file.h"
 
 namespace moth::hil::config::test {
 
-inline std::string temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / "moth-model-readers-test";
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+inline std::string temp_dir() { return moth::test::temp_folder("moth-model-readers-test"); }
 
 inline std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = temp_dir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
+  return moth::test::write_temp_file("moth-model-readers-test", name, text);
 }
 
 // Writes `text` as `name`, reads its root mapping with read(root, doc), closes it (unknown keys)

@@ -6,28 +6,23 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "hil/catalog/catalog.h"
 #include "hil/config/reader.h"
 #include "hil/scenario/runner.h"
+#include "tests/common/temp_file.h"
 
 namespace moth::hil {
 namespace {
 
 using ::testing::HasSubstr;
-namespace fs = std::filesystem;
 
 const std::string kScenarios = std::string(MOTH_SOURCE_DIR) + "/config/scenarios/";
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "moth-combined-scenario-test";
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return (dir / name).string();
+  return moth::test::write_temp_file("moth-combined-scenario-test", name, text);
 }
 
 std::string load_error(const std::string& path) {

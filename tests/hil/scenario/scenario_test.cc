@@ -8,6 +8,7 @@
 
 #include "hil/catalog/catalog.h"
 #include "hil/scenario/runner.h"
+#include "tests/common/temp_file.h"
 
 namespace moth::hil {
 namespace {
@@ -15,11 +16,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "moth-scenario-test";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return moth::test::write_temp_file("moth-scenario-test", name, text);
 }
 
 const std::string kDemo = std::string(MOTH_SOURCE_DIR) + "/config/scenarios/demo.yaml";

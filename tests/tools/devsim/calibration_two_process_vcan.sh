@@ -19,16 +19,11 @@ cleanup() {
   if [ "${MOTH_DEVSIM_TEST_KEEP:-0}" = 1 ]; then echo "kept $out" >&2; else rm -rf "$out"; fi
 }
 trap cleanup EXIT
-ifs=vcan0,vcan1,vcan2,vcan3,vcan4
-for i in 0 1 2 3 4; do
-  ip link show vcan$i >/dev/null 2>&1 || { echo "no vcan$i: run inside tools/vcan-run -n 5" >&2; exit 1; }
-done
+. "$(dirname "$0")/vcan_test_lib.sh"
+require_vcan
 
-# As in hils1_two_process_vcan.sh: heartbeats every 1 s and a 5 s answer timeout, for a guest
-# whose processes can stall for longer than the shipped rig's wall-clock limits.
-sed 's/^heartbeat_period_ms: .*/heartbeat_period_ms: 1000/' "$src/config/rig/space-rig.yaml" \
-  > "$out/space-rig.yaml"
-grep -q '^heartbeat_period_ms: 1000$' "$out/space-rig.yaml" || { echo "no heartbeat_period_ms in space-rig.yaml" >&2; exit 1; }
+# The rig copy for a slow guest (vcan_test_lib.sh), with a 5 s answer timeout below.
+write_slow_guest_rig
 # The shipped scenario's excitation and fit, with shorter chirps; no write_delay_to (the shipped
 # config/rig/table-delay.yaml stays as it is).
 cat > "$out/calibration-vcan.yaml" <<EOF
@@ -45,17 +40,7 @@ fit: {max_delay_ms: 60, denominator_order: 2, numerator_taps: 3}
 rig: {file: $out/space-rig.yaml, answer_timeout_s: 5}
 EOF
 
-"$moth" devsim --rig "$out/space-rig.yaml" --tables "$src/config/rig/tables.yaml" \
-  --slave-rig "$src/config/rig/slave-rig.yaml" --can $ifs 2> "$out/devsim.err" &
-devsim_pid=$!
-# moth run's configure sends what devsim must see (the F/T start command): wait until it listens
-# (a guest on a loaded machine can take seconds to load the program).
-for _ in $(seq 600); do
-  grep -q "waiting for SYNC" "$out/devsim.err" && break
-  kill -0 "$devsim_pid" 2>/dev/null || { cat "$out/devsim.err" >&2; exit 1; }
-  sleep 0.1
-done
-grep -q "waiting for SYNC" "$out/devsim.err" || { echo "moth devsim did not start in 60 s" >&2; exit 1; }
+start_devsim
 "$moth" run "$out/calibration-vcan.yaml" --no-dds -q --can $ifs --out "$out/vcan"
 kill "$devsim_pid"
 wait "$devsim_pid" || true

@@ -24,18 +24,12 @@ cleanup() {
   rm -rf "$out"
 }
 trap cleanup EXIT
-ifs=vcan0,vcan1,vcan2,vcan3,vcan4
-for i in 0 1 2 3 4; do
-  ip link show vcan$i >/dev/null 2>&1 || { echo "no vcan$i: run inside tools/vcan-run -n 5" >&2; exit 1; }
-done
-# The shipped rig with a heartbeat every 1 s instead of 100 ms and a 5 s answer timeout (both
-# wall-clock): a guest's emulated CPU on a loaded machine can stall a process for 0.3 s and more,
-# which the shipped 0.1 s / 2.5 x 100 ms would take for a fault before any injection. The run is
-# long enough (10 s of cycles, 100 s and more of wall time in a QEMU guest) that each injected
-# fault is detected well before its end; the fault ends it.
-sed 's/^heartbeat_period_ms: .*/heartbeat_period_ms: 1000/' "$src/config/rig/space-rig.yaml" \
-  > "$out/space-rig.yaml"
-grep -q '^heartbeat_period_ms: 1000$' "$out/space-rig.yaml" || { echo "no heartbeat_period_ms in space-rig.yaml" >&2; exit 1; }
+. "$(dirname "$0")/vcan_test_lib.sh"
+require_vcan
+# The rig copy for a slow guest (vcan_test_lib.sh) and a 5 s answer timeout. The run is long
+# enough (10 s of cycles, 100 s and more of wall time in a QEMU guest) that each injected fault
+# is detected well before its end; the fault ends it.
+write_slow_guest_rig
 sed -e "s#\.\./#$src/config/#g" -e 's/^duration_s: 30/duration_s: 10/' \
     -e 's/- \[1.0, 0.0\]/- [0.2, 0.0]/' -e 's/- \[1.0, 1.4\]/- [0.2, 1.4]/' \
     -e "s#^rig: .*#rig: {file: $out/space-rig.yaml, answer_timeout_s: 5}#" \
@@ -57,17 +51,7 @@ esac
 cat "$moth" > /dev/null
 start=$(date +%s.%N)
 # shellcheck disable=SC2086
-"$moth" devsim --rig "$out/space-rig.yaml" --tables "$src/config/rig/tables.yaml" \
-  --slave-rig "$src/config/rig/slave-rig.yaml" --can $ifs $inject 2> "$out/devsim.err" &
-devsim_pid=$!
-# moth run's configure sends what devsim must see: wait until it listens (a guest on a loaded
-# machine can take seconds to load the program).
-for _ in $(seq 600); do
-  grep -q "waiting for SYNC" "$out/devsim.err" && break
-  kill -0 "$devsim_pid" 2>/dev/null || { cat "$out/devsim.err" >&2; exit 1; }
-  sleep 0.1
-done
-grep -q "waiting for SYNC" "$out/devsim.err" || { echo "moth devsim did not start in 60 s" >&2; exit 1; }
+start_devsim $inject
 "$moth" run "$out/scenario.yaml" --clock stepped --no-dds -q --can $ifs --out "$out/run" \
   > "$out/run.out" 2>&1 &
 run_pid=$!

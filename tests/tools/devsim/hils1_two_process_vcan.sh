@@ -23,20 +23,14 @@ cleanup() {
   if [ "${MOTH_DEVSIM_TEST_KEEP:-0}" = 1 ]; then echo "kept $out" >&2; else rm -rf "$out"; fi
 }
 trap cleanup EXIT
-ifs=vcan0,vcan1,vcan2,vcan3,vcan4
-for i in 0 1 2 3 4; do
-  ip link show vcan$i >/dev/null 2>&1 || { echo "no vcan$i: run inside tools/vcan-run -n 5" >&2; exit 1; }
-done
+. "$(dirname "$0")/vcan_test_lib.sh"
+require_vcan
 command -v candump >/dev/null || { echo "candump missing: run tools/setup (can-utils)" >&2; exit 1; }
 
-# The shipped rig with a heartbeat every 1 s instead of 100 ms, and hils1's models and gains
-# (config/scenarios/hils1.yaml) for 1 s with the push from 0.1 s. The guest's emulated CPU on a
-# loaded machine can stall a process for 0.3 s and more: beyond the default 0.1 s answer timeout
-# and the heartbeat consumer's 2.5 periods, both of which are wall-clock time. Lock-step makes the
-# result independent of how long the waits are.
-sed 's/^heartbeat_period_ms: .*/heartbeat_period_ms: 1000/' "$src/config/rig/space-rig.yaml" \
-  > "$out/space-rig.yaml"
-grep -q '^heartbeat_period_ms: 1000$' "$out/space-rig.yaml" || { echo "no heartbeat_period_ms in space-rig.yaml" >&2; exit 1; }
+# The rig copy for a slow guest (vcan_test_lib.sh), and hils1's models and gains
+# (config/scenarios/hils1.yaml) for 1 s with the push from 0.1 s. Lock-step makes the result
+# independent of how long the waits are.
+write_slow_guest_rig
 cat > "$out/hils1-vcan.yaml" <<EOF
 name: hils1-vcan
 kind: space_hil
@@ -65,17 +59,7 @@ for p in $dump_pids; do
     sleep 0.1
   done
 done
-"$moth" devsim --rig "$out/space-rig.yaml" --tables "$src/config/rig/tables.yaml" \
-  --slave-rig "$src/config/rig/slave-rig.yaml" --can $ifs 2> "$out/devsim.err" &
-devsim_pid=$!
-# moth run's configure sends what devsim must see (the F/T start command): wait until it listens
-# (a guest on a loaded machine can take seconds to load the program).
-for _ in $(seq 600); do
-  grep -q "waiting for SYNC" "$out/devsim.err" && break
-  kill -0 "$devsim_pid" 2>/dev/null || { cat "$out/devsim.err" >&2; exit 1; }
-  sleep 0.1
-done
-grep -q "waiting for SYNC" "$out/devsim.err" || { echo "moth devsim did not start in 60 s" >&2; exit 1; }
+start_devsim
 "$moth" run "$out/hils1-vcan.yaml" --no-dds -q --can $ifs --out "$out/vcan"
 # devsim answers the run's last SYNC after moth run has ended, and candump reads what is queued
 # only while it runs: a moment for both before they are stopped.

@@ -4,20 +4,16 @@
 #include <fstream>
 #include <string>
 
+#include "tests/common/temp_file.h"
+
 namespace moth::tools::fit::test {
 
 inline const std::string kConfig = std::string(MOTH_SOURCE_DIR) + "/config";
 
-inline std::string temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / "moth-fit-test";
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+inline std::string temp_dir() { return moth::test::temp_folder("moth-fit-test"); }
 
 inline std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = temp_dir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
+  return moth::test::write_temp_file("moth-fit-test", name, text);
 }
 
 inline void replace_all(std::string& s, const std::string& from, const std::string& to) {
