@@ -6,6 +6,7 @@
 #include <string>
 
 #include "humanoid_test_util.h"
+#include "tests/common/scenario_load_error.h"
 
 namespace moth::hil {
 namespace {
@@ -14,14 +15,7 @@ using humanoid_test::scenario_copy;
 using humanoid_test::shipped;
 using ::testing::HasSubstr;
 
-std::string error_of(const std::string& path) {
-  try {
-    (void)load_scenario(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& path) { return moth::test::scenario_load_error(path); }
 
 TEST(PushPullConfig, ShippedScenariosLoad) {
   for (const char* name :

@@ -12,6 +12,7 @@
 #include "hil/catalog/catalog.h"
 #include "hil/config/reader.h"
 #include "hil/scenario/runner.h"
+#include "tests/common/scenario_load_error.h"
 #include "tests/common/temp_file.h"
 
 namespace moth::hil {
@@ -25,14 +26,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return moth::test::write_temp_file("moth-combined-scenario-test", name, text);
 }
 
-std::string load_error(const std::string& path) {
-  try {
-    (void)load_scenario(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string load_error(const std::string& path) { return moth::test::scenario_load_error(path); }
 
 // Metrics that depend on the machine's speed, not on the run.
 bool is_timing(const std::string& key) {

@@ -13,6 +13,7 @@
 #include "hil/catalog/catalog.h"
 #include "hil/scenario/run_stepped.h"
 #include "space_test_util.h"
+#include "tests/common/scenario_load_error.h"
 
 namespace moth::hil {
 namespace {
@@ -39,14 +40,7 @@ void register_fake_once() {
   (void)registered;
 }
 
-std::string load_error(const std::string& path) {
-  try {
-    (void)load_scenario(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string load_error(const std::string& path) { return moth::test::scenario_load_error(path); }
 
 const std::string kCorOnFake =
     "name: cor-fake\n"

@@ -5,6 +5,7 @@
 #include "hil/config/reader.h"
 #include "hil/config/teleop_reader.h"
 #include "teleop_test_util.h"
+#include "tests/common/scenario_load_error.h"
 
 namespace moth::hil {
 namespace {
@@ -16,14 +17,7 @@ using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
-std::string load_error(const std::string& path) {
-  try {
-    (void)load_scenario(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string load_error(const std::string& path) { return moth::test::scenario_load_error(path); }
 
 TEST(SpaceHilConfig, TheShippedScenariosLoad) {
   for (const char* name : {"hils-validity.yaml", "ff-on.yaml", "ff-off.yaml", "hils1.yaml",
