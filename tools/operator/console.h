@@ -4,11 +4,11 @@
 // geometry_msgs/WrenchStamped on the operator topic at a fixed rate, and at once after every
 // key, RELIABLE with KEEP_LAST 1 (a write never blocks; the run's best-effort reader matches it
 // and a lost sample there is replaced by the next one a period later), and the run's staleness
-// timeout sees a live console even while no key is pressed. The screen shows the commanded force and the latest slave arm
-// pose, velocity and wrench the run publishes (the delayed state earth receives), with their
-// stamps and age. q, Ctrl-C or Escape end it; the terminal is restored on every exit path, and
-// a last zero force is published, and acknowledged by the reliable readers (up to 1 s), so the
-// slave is not left pushing.
+// timeout sees a live console even while no key is pressed. The screen shows the commanded force
+// and the latest slave arm pose, velocity and wrench the run publishes (the delayed state earth
+// receives), with their stamps and age. q, Ctrl-C or Escape end it; the terminal is restored on
+// every exit path, and a last zero force is published and acknowledged by the reliable readers
+// (up to 1 s), so the slave is not left pushing.
 
 #include <dds/dds.h>
 
