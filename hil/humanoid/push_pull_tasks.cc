@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "control/rbd/urdf_loader.h"
 #include "rt/core/cycle_stats.h"
@@ -46,6 +48,21 @@ GeneratorTask::GeneratorTask(PushPullShared& shared, std::size_t robot)
       name_("generator_" + shared.model.robots[robot].name),
       data_(shared.generators[robot]),
       in_(shared.generators[robot]) {}
+
+void GeneratorTask::record_qps(const hum::DumpSchedule& schedule) {
+  hum::GeneratorModel& model = shared_.generators[robot_];
+  if (model.config.kind == hum::GeneratorKind::kPd) {
+    throw std::invalid_argument(name_ + ": the PD generator solves no QP to dump");
+  }
+  if (schedule.capacity <= 0) throw std::invalid_argument(name_ + ": dump capacity must be > 0");
+  model.config.dump = schedule;
+  data_.recorder.reserve(model.nx, model.m_eq, model.m_in, true,
+                         static_cast<std::size_t>(schedule.capacity));
+}
+
+std::size_t GeneratorTask::write_qps(const std::string& path, const std::string& comment) const {
+  return hum::write_recorded_qps(shared_.generators[robot_], data_, path, comment);
+}
 
 void GeneratorTask::configure(rt::TaskSetup& setup) {
   const hum::GeneratorModel& model = shared_.generators[robot_];

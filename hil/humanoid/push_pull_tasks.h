@@ -95,6 +95,13 @@ class GeneratorTask final : public rt::Task {
   // drives nothing. Non-RT, before configure().
   void add_shadow(control::humanoid::GeneratorKind kind);
 
+  // QP dumps (moth qp dump): record the exact QP of the cycles `schedule` names (the
+  // configure-time step is cycle 0), every status kept, into slots reserved here. Non-RT, before
+  // configure(); throws std::invalid_argument for a generator that solves no QP (the PD).
+  void record_qps(const control::humanoid::DumpSchedule& schedule);
+  // After the run: writes what was recorded as a .qpd file; returns the instance count.
+  std::size_t write_qps(const std::string& path, const std::string& comment) const;
+
  private:
   struct Shadow {
     explicit Shadow(control::humanoid::GeneratorModel m)

@@ -93,6 +93,44 @@ TEST_P(HumanoidDump, ShippedDumpReplays) {
   }
 }
 
+// The scenarios' own QPs (`moth qp dump config/scenarios/NAME.yaml --out tests/data`: the exact
+// QP of generator cycles 0, 1 and every 500th of 2 s stepped, in the ODE loop), infeasible ones
+// included with their status. The solver must reach the recorded status on every one and the
+// recorded solution on the optimal ones.
+class ScenarioDump : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ScenarioDump, ReplaysToTheRecordedStatusAndSolution) {
+  const auto instances = qp::read_dump(data_path(GetParam()));
+  ASSERT_EQ(instances.size(), 6u);
+  int not_optimal = 0;
+  for (const auto& instance : instances) {
+    ASSERT_TRUE(instance.has_solution);
+    if (instance.status != qp::QpStatus::kOptimal) ++not_optimal;
+  }
+  for (bool warm : {true, false}) {
+    qp::ReplayOptions options;
+    options.warm = warm;
+    const qp::ReplayReport r = qp::replay(instances, options);
+    EXPECT_EQ(r.status_mismatches, 0) << (warm ? "warm" : "cold");
+    EXPECT_EQ(r.failures, not_optimal) << (warm ? "warm" : "cold");
+    EXPECT_EQ(r.compared, 6);
+    EXPECT_LE(r.max_deviation, 1e-6) << (warm ? "warm" : "cold");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioDump,
+                         ::testing::Values("push-1robot-push.qpd", "pull-1robot-pull.qpd",
+                                           "push-pull-2robots-qp-push.qpd",
+                                           "push-pull-2robots-qp-pull.qpd",
+                                           "push-pull-2robots-qp-nojt-push.qpd",
+                                           "push-pull-2robots-qp-nojt-pull.qpd"),
+                         [](const auto& param_info) {
+                           std::string s = param_info.param;
+                           s = s.substr(0, s.find('.'));
+                           for (char& ch : s) ch = ch == '-' ? '_' : ch;
+                           return s;
+                         });
+
 INSTANTIATE_TEST_SUITE_P(Dumps, HumanoidDump, ::testing::ValuesIn(kCases),
                          [](const auto& param_info) {
                            std::string s = param_info.param.file;

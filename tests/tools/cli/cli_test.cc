@@ -202,6 +202,28 @@ TEST(MothCli, AMissingReferencedFileIsReportedAtItsKey) {
   EXPECT_EQ(error_lines(r.output, file), 1) << r.output;
 }
 
+// moth qp dump: a push/pull run's QPs as a .qpd per robot that moth qp bench replays to the
+// recorded statuses; a scenario whose generators solve no QP is bad input.
+TEST(MothQpDump, WritesAFilePerQpRobotThatReplays) {
+  const std::string dir = temp_dir("qp-dump");
+  const Result r = run("qp dump " + std::string(MOTH_SOURCE_DIR) +
+                       "/config/scenarios/push-1robot.yaml --seconds 0.2 --first 2 --every 100 "
+                       "--out " +
+                       dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string file = dir + "/push-1robot-push.qpd";
+  // Generator cycles 0 (configure) and 1, then 100 and 200.
+  EXPECT_THAT(r.output, HasSubstr(file + ": 4 instances"));
+  const Result bench = run("qp bench " + file);
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
+  EXPECT_THAT(bench.output, HasSubstr("4 compared"));
+  EXPECT_THAT(bench.output, HasSubstr("status mismatches 0"));
+  const Result pd = run("qp dump " + std::string(MOTH_SOURCE_DIR) +
+                        "/config/scenarios/push-pull-2robots-pd.yaml --seconds 0.1 --out " + dir);
+  EXPECT_EQ(pd.exit_code, 2) << pd.output;
+  EXPECT_THAT(pd.output, HasSubstr("has no QP generator"));
+}
+
 }  // namespace
 
 // moth busload: the shipped rig fits its budget on every bus; --json has the contract's keys in
