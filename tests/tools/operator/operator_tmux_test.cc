@@ -162,18 +162,26 @@ TEST_F(MothOperator, ArrowKeysChangeThePublishedForceAndTheSlaveStateIsShown) {
   ASSERT_TRUE(force_becomes(6.0, 0.0, 0.0)) << screen();
   keys("S-Left Up PPage");  // x 1.0, y 0.5, z 0.5
   ASSERT_TRUE(force_becomes(1.0, 0.5, 0.5)) << screen();
-  ASSERT_TRUE(moth::test::wait_until([&] {
-    const std::string s = screen();
-    return s.find("x    +1.00 N   y    +0.50 N   z    +0.50 N") != std::string::npos &&
-           s.find("+0.123456") != std::string::npos;
-  })) << screen();
-  const std::string s = screen();
-  EXPECT_THAT(s, HasSubstr("commanded force"));
-  EXPECT_THAT(s, HasSubstr("pose    x   +0.123456 m    y   -0.500000 m"));
-  EXPECT_THAT(s, HasSubstr("twist   x   +0.010100 m/s"));
-  EXPECT_THAT(s, HasSubstr("wrench  x  +12.500000 N"));
-  EXPECT_THAT(s, HasSubstr("-0.250000 Nm"));  // torque z
-  EXPECT_THAT(s, HasSubstr("stamp 17.000 s"));
+  // The console discovers the three slave topics independently (a loaded machine can take a
+  // while for each): wait until every readout is on the screen, then check what it says.
+  const char* const expected[] = {
+      "commanded force   x    +1.00 N   y    +0.50 N   z    +0.50 N",
+      "pose    x   +0.123456 m    y   -0.500000 m",
+      "twist   x   +0.010100 m/s",
+      "wrench  x  +12.500000 N",
+      "-0.250000 Nm",  // torque z
+      "stamp 17.000 s",
+  };
+  std::string s;
+  const bool all_shown = moth::test::wait_until([&] {
+    s = screen();
+    for (const char* e : expected) {
+      if (s.find(e) == std::string::npos) return false;
+    }
+    return true;
+  });
+  for (const char* e : expected) EXPECT_THAT(s, HasSubstr(e));
+  ASSERT_TRUE(all_shown);
   keys("Space");
   ASSERT_TRUE(force_becomes(0.0, 0.0, 0.0)) << screen();
   keys("Right q");  // quitting leaves a zero force behind, not the last command
