@@ -102,10 +102,7 @@ GeneratorData::GeneratorData(const GeneratorModel& model)
       J0.bottomRightCorner(2 * edges, 2 * edges).diagonal().setConstant(1.0 / std::sqrt(eps));
       lb.tail(2 * edges).setZero();
     }
-    if (model.config.dump.capacity > 0) {
-      recorder.reserve(nx, model.m_eq, model.m_in, true,
-                       static_cast<std::size_t>(model.config.dump.capacity));
-    }
+    reserve_qp_recording(model, *this);
   } else {
     const int rows = model.config.hold_other_foot ? 18 : 12;
     J_task = Eigen::MatrixXd::Zero(rows, n);
@@ -221,6 +218,12 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
         non_slip_margin_N(cfg.friction_mu, in.foot_wrench_sole[u(f)].head<3>());
   }
   ++data.cycle;
+}
+
+void reserve_qp_recording(const GeneratorModel& model, GeneratorData& data) {
+  if (!is_qp(model) || model.config.dump.capacity <= 0) return;
+  data.recorder.reserve(model.nx, model.m_eq, model.m_in, true,
+                        static_cast<std::size_t>(model.config.dump.capacity));
 }
 
 std::size_t write_recorded_qps(const GeneratorModel& model, const GeneratorData& data,

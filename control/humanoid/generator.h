@@ -122,6 +122,10 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
           GeneratorOut& out);
 void reset(GeneratorData& data);
 
+// Reserves the recorder for model.config.dump (nothing for the PD or a zero capacity). Not RT;
+// GeneratorData's constructor calls it, and so does whoever changes the schedule afterwards.
+void reserve_qp_recording(const GeneratorModel& model, GeneratorData& data);
+
 // Writes the recorded QPs (not RT). Returns how many were written.
 std::size_t write_recorded_qps(const GeneratorModel& model, const GeneratorData& data,
                                const std::string& path, const std::string& comment);

@@ -56,8 +56,7 @@ void GeneratorTask::record_qps(const hum::DumpSchedule& schedule) {
   }
   if (schedule.capacity <= 0) throw std::invalid_argument(name_ + ": dump capacity must be > 0");
   model.config.dump = schedule;
-  data_.recorder.reserve(model.nx, model.m_eq, model.m_in, true,
-                         static_cast<std::size_t>(schedule.capacity));
+  hum::reserve_qp_recording(model, data_);
 }
 
 std::size_t GeneratorTask::write_qps(const std::string& path, const std::string& comment) const {

@@ -15,6 +15,7 @@
 #include "hil/config/reader.h"
 #include "hil/humanoid/push_pull_tasks.h"
 #include "hil/scenario/runner.h"
+#include "tools/cli/command_errors.h"
 #include "tools/cli/commands.h"
 
 namespace moth::cli {
@@ -174,17 +175,7 @@ int bench_stepping(const HumanoidBenchArgs& args) {
 }
 
 void with_errors(int (*fn)(const HumanoidBenchArgs&), const HumanoidBenchArgs& args) {
-  int code = 0;
-  try {
-    code = fn(args);
-  } catch (const hil::config::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    code = 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "moth bench: %s\n", e.what());
-    code = 1;
-  }
-  if (code != 0) throw CLI::RuntimeError(code);
+  run_reporting_errors("bench", [&] { return fn(args); });
 }
 
 }  // namespace

@@ -12,9 +12,9 @@
 
 #include "control/qp/replay.h"
 #include "hil/catalog/catalog.h"
-#include "hil/config/reader.h"
 #include "hil/humanoid/push_pull_tasks.h"
 #include "hil/scenario/runner.h"
+#include "tools/cli/command_errors.h"
 #include "tools/cli/commands.h"
 
 namespace moth::cli {
@@ -92,19 +92,7 @@ void add_qp_dump_command(CLI::App& qp) {
   dump->add_option("--every", o->every, "Then every K-th cycle (default 500; 0: none)")
       ->check(CLI::NonNegativeNumber);
   dump->add_option("--out", o->out, "Output folder (default .)");
-  dump->callback([o] {
-    int code = 0;
-    try {
-      code = run_dump(*o);
-    } catch (const hil::config::ConfigError& e) {
-      std::fprintf(stderr, "%s\n", e.what());
-      code = 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "moth qp dump: %s\n", e.what());
-      code = 1;
-    }
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  dump->callback([o] { run_reporting_errors("qp dump", [&] { return run_dump(*o); }); });
 }
 
 }  // namespace moth::cli
