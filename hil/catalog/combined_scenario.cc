@@ -24,8 +24,15 @@ void build_combined_scenario(config::Map& root, const config::Document& doc, Sce
   }
   std::set<std::string> task_names;
   for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::size_t errors_before = root.error_count();
     const std::string written = parts.string_at(i);
-    if (written.empty()) continue;  // string_at recorded the error
+    if (written.empty()) {
+      // string_at has said why when the entry is not text; an empty name is said here.
+      if (root.error_count() == errors_before) {
+        parts.where_at(i).error("expected a scenario file, got an empty name");
+      }
+      continue;
+    }
     std::optional<config::Document> part = doc.include(written, parts.where_at(i));
     if (!part) continue;
     config::Map part_root = part->root();

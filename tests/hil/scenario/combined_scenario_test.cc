@@ -100,6 +100,9 @@ TEST(CombinedScenario, RefusesAnotherPeriodANestedCombinationAndAMissingFile) {
 
   EXPECT_THAT(load_error(write_temp("empty.yaml", "kind: combined\nduration_s: 1\nparts: []\n")),
               HasSubstr("expected at least one scenario file"));
+  EXPECT_THAT(
+      load_error(write_temp("blank.yaml", "kind: combined\nduration_s: 1\nparts: [\"\"]\n")),
+      HasSubstr("blank.yaml:3:9: parts[0]: expected a scenario file, got an empty name"));
 }
 
 }  // namespace
