@@ -9,8 +9,9 @@ void add_check_config_command(CLI::App& app);  // moth check-config   (check_con
 void add_bench_command(CLI::App& app);         // moth bench rt       (bench_command.cc)
 // moth bench cycle|friction|stepping (humanoid_bench_command.cc), on bench's subcommand.
 void add_humanoid_bench_commands(CLI::App& bench);
-void add_qp_command(CLI::App& app);            // moth qp bench|random|dump (qp_command.cc)
+void add_qp_command(CLI::App& app);            // moth qp bench|random|dump|conflicts
 void add_qp_dump_command(CLI::App& qp);        // moth qp dump        (qp_dump_command.cc)
+void add_qp_conflicts_command(CLI::App& qp);   // moth qp conflicts   (qp_conflicts_command.cc)
 void add_robot_command(CLI::App& app);         // moth robot info     (robot_command.cc)
 void add_busload_command(CLI::App& app);       // moth busload        (busload_command.cc)
 void add_mon_command(CLI::App& app);           // moth mon [echo]     (mon_command.cc)

@@ -1,5 +1,6 @@
 // moth qp bench FILE [--warm|--cold] [--repeat R]
 // moth qp dump SCENARIO ... (qp_dump_command.cc)
+// moth qp conflicts FILE ... (qp_conflicts_command.cc)
 // moth qp random --n N --meq E --min M [--active-fraction F] [--count K] [--seed S] --out FILE
 // The dump format is specified in control/qp/README.md.
 #include <cstdio>
@@ -88,6 +89,7 @@ void add_qp_command(CLI::App& app) {
   CLI::App* qp = app.add_subcommand("qp", "Dense QP solver: replay dumps, make random instances");
   qp->require_subcommand(1);
   add_qp_dump_command(*qp);
+  add_qp_conflicts_command(*qp);
 
   auto bench_options = std::make_shared<QpBenchOptions>();
   CLI::App* bench = qp->add_subcommand(

@@ -224,6 +224,23 @@ TEST(MothQpDump, WritesAFilePerQpRobotThatReplays) {
   EXPECT_THAT(pd.output, HasSubstr("has no QP generator"));
 }
 
+// moth qp conflicts: the shipped two-robot dump's infeasible instances each get a conflict, and
+// the named groups are tallied; a malformed --groups is bad input.
+TEST(MothQpConflicts, NamesTheConflictingRowsOfARecordedDump) {
+  const std::string file =
+      std::string(MOTH_SOURCE_DIR) + "/tests/data/push-pull-2robots-qp-push.qpd";
+  const Result r = run("qp conflicts " + file + " --groups hand=eq:0-7,joints=bound:0-31 --list");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("6 instances"));
+  // Generator cycles 1000 and 1500 of the six were recorded infeasible.
+  EXPECT_THAT(r.output, HasSubstr("4 recorded optimal (skipped), 2 with a conflict, 0 feasible"));
+  EXPECT_THAT(r.output, HasSubstr("share of the conflicts each group takes part in"));
+  EXPECT_THAT(r.output, HasSubstr("instance 4: "));
+  const Result bad = run("qp conflicts " + file + " --groups hand=rows:0-7");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("kind \"rows\""));
+}
+
 }  // namespace
 
 // moth busload: the shipped rig fits its budget on every bus; --json has the contract's keys in
