@@ -10,6 +10,9 @@ executive:
   period_s: 0.001
   clock: stepped
   safe_stop_timeout_s: 1
+  # The ODE plant steps beside the generators, as the robots would (rt/README.md, "Concurrent
+  # hardware"): it acts on the phi_ref of the previous cycle.
+  concurrent_hardware: true
 world:
   settle_s: 0.3
   friction: {mu_static: 0.8, mu_kinetic: 0.6}

@@ -14,6 +14,7 @@ executive:
   period_s: 0.001
   clock: stepped
   safe_stop_timeout_s: 2
+  concurrent_hardware: true  # as push-pull-2robots-qp.yaml (the ODE plant beside the cycle)
 parts:
   - hils2.yaml
   - push-pull-2robots-qp.yaml

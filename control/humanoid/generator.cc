@@ -52,6 +52,7 @@ GeneratorData::GeneratorData(const GeneratorModel& model)
       phi_ref(Eigen::VectorXd::Zero(model.n)),
       phi_dot_ref(Eigen::VectorXd::Zero(model.n)),
       qd_filtered(Eigen::VectorXd::Zero(model.n)),
+      phi_window(Eigen::VectorXd::Zero(model.n)),
       posture(Eigen::VectorXd::Zero(model.n)) {
   const int n = model.n;
   for (int h = 0; h < 2; ++h) {
@@ -145,6 +146,10 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
   out.status = qp::QpStatus::kOptimal;
 
   const bool terms_ok = detail::compute_terms(model, data, in, out);
+  // The angle eq. 4.14's window is taken around: where the joint will be when this reference
+  // acts (the measured one when it acts at the next step).
+  data.phi_window = phi;
+  if (terms_ok && cfg.command_latency_s > 0.0) data.phi_window += cfg.command_latency_s * data.qd;
   if (!terms_ok) {
     out.status = qp::QpStatus::kInvalidInput;
   } else if (is_qp(model)) {
@@ -175,7 +180,7 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
     // the hold phi_ddot = 0, which keeps phi_dot_ref and lets the reference drift on).
     out.fallback = true;
     ++data.fallback_count;
-    detail::joint_bounds(model, data, phi, data.bound_lo, data.bound_hi);
+    detail::joint_bounds(model, data, data.phi_window, data.bound_lo, data.bound_hi);
     out.phi_ddot = (-cfg.fallback_damping_per_s * data.phi_dot_ref)
                        .cwiseMax(data.bound_lo)
                        .cwiseMin(data.bound_hi);
@@ -190,7 +195,7 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
     }
   }
 
-  integrate_reference(model, phi, out.phi_ddot, data.phi_ref, data.phi_dot_ref);
+  integrate_reference(model, data.phi_window, out.phi_ddot, data.phi_ref, data.phi_dot_ref);
   out.phi_ref = data.phi_ref;
   out.phi_dot_ref = data.phi_dot_ref;
 

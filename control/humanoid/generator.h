@@ -109,6 +109,7 @@ struct GeneratorData {
   std::array<Vector3, 2> previous_foot_force{};  // linearisation point of eq. 4.10
   Eigen::VectorXd phi_ref, phi_dot_ref;
   Eigen::VectorXd qd_filtered;                  // velocity_filter_hz's state
+  Eigen::VectorXd phi_window;                   // phi + command_latency * phi_dot (eq. 4.14's)
   std::array<Vector3, 2> foot_bias_filtered{};  // foot_bias_filter_hz's state (Jdot* phi_dot)
   std::uint64_t fallback_count{0};
   std::uint64_t relaxed_count{0};

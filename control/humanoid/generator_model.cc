@@ -50,6 +50,8 @@ GeneratorModel make_generator_model(rbd::Model robot, const GeneratorConfig& con
   require(
       config.fallback_damping_per_s >= 0.0 && config.fallback_damping_per_s * config.dt_s <= 1.0,
       "fallback_damping_per_s must be in [0, 1 / dt_s]");
+  require(config.command_latency_s >= 0.0 && config.command_latency_s <= 1.0,
+          "command_latency_s must be in [0, 1] s");
   require(config.velocity_filter_hz >= 0.0 && config.foot_bias_filter_hz >= 0.0,
           "velocity_filter_hz and foot_bias_filter_hz must be >= 0 (0: unfiltered)");
   require(config.friction_side_fraction >= 0.0 && config.friction_side_fraction < 1.0,

@@ -116,6 +116,12 @@ struct GeneratorConfig {
   double foot_bias_filter_hz{0.0};
   // Joint servo gains P of eq. 4.13 [N m/rad], one per joint; empty: tau_max / 0.05 rad.
   Eigen::VectorXd servo_gain_Nm_per_rad;
+  // How much later than the measurement the reference acts beyond the next step: 0 when the
+  // plant steps on phi_ref in the cycle it was written, one period when it steps concurrently
+  // (hil/humanoid/README.md). The torque window of eq. 4.14 (and eq. 4.16's position term) is
+  // taken around phi + latency * phi_dot, the angle when the reference acts, so that the servo
+  // demand P (phi_ref - phi) stays within tau_max there.
+  double command_latency_s{0.0};
 
   // Approximated friction cone (kQpFrictionCone): m edges per foot, eps on the coefficients.
   int cone_edges{4};

@@ -125,7 +125,7 @@ void assemble_qp(const GeneratorModel& model, GeneratorData& data, const Generat
   }
 
   // Bounds: eq. 4.16 (the cone coefficients' [0, inf) were written once).
-  joint_bounds(model, data, in.q.tail(n), data.lb.head(n), data.ub.head(n));
+  joint_bounds(model, data, data.phi_window, data.lb.head(n), data.ub.head(n));
 }
 
 }  // namespace moth::control::humanoid::detail

@@ -61,6 +61,22 @@ void build_combined_scenario(config::Map& root, const config::Document& doc, Sce
     const std::size_t first_task = out.tasks.size();
     found->build(part_root, *part, out);
     part_root.done();
+    // A part with a stand-in that can step concurrently runs differently with and without
+    // concurrent_hardware (one cycle of command latency): the combined file must agree with it.
+    bool concurrent_capable = false;
+    for (std::size_t t = first_task; t < out.tasks.size(); ++t) {
+      const rt::Task& task = *out.tasks[t];
+      concurrent_capable =
+          concurrent_capable || (task.stands_in_for_hardware() && task.steps_concurrently());
+    }
+    if (concurrent_capable &&
+        own.executive.concurrent_hardware != out.executive.concurrent_hardware) {
+      part_root.where("executive")
+          .error(std::string("expected the combined file's concurrent_hardware, ") +
+                 (out.executive.concurrent_hardware ? "true" : "false") + ", got " +
+                 (own.executive.concurrent_hardware ? "true" : "false") +
+                 " (one executive runs every part, and this part's plant steps differently)");
+    }
     for (std::size_t t = first_task; t < out.tasks.size(); ++t) {
       if (!task_names.insert(out.tasks[t]->name()).second) {
         parts.where_at(i).error(std::string("task '") + out.tasks[t]->name() +

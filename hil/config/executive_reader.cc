@@ -47,6 +47,7 @@ void read_executive(Map& map, rt::ExecutiveConfig& config) {
       map.integer_or("log_every_n_cycles", config.log_every_n_cycles, 1, 1'000'000));
   config.safe_stop_timeout_s =
       map.number_or("safe_stop_timeout_s", config.safe_stop_timeout_s, Range::positive());
+  config.concurrent_hardware = map.boolean_or("concurrent_hardware", config.concurrent_hardware);
   if (auto rt = map.map_if("rt")) {
     read_rt_setup(*rt, config.rt);
     rt->done();

@@ -196,6 +196,9 @@ void PlantTask::configure(rt::TaskSetup& setup) {
       s.base[static_cast<std::size_t>(a)] = setup.signals.add(p + "p_base_" + kAxes[a] + "_m");
     }
     signals_.push_back(std::move(s));
+    RobotIo io;
+    io.phi_ref = Eigen::VectorXd::Zero(world.robot_data(r).q_rad.size());
+    io_.push_back(std::move(io));
   }
   const char* object[7] = {"object_x_m",      "object_y_m",       "object_z_m",
                            "object_roll_rad", "object_pitch_rad", "object_yaw_rad",
@@ -220,7 +223,19 @@ void settle_world(PushPullShared& shared, double dt_s) {
   for (std::size_t r = 0; r < world.robot_count(); ++r) {
     latch_sensors(world.robot_data(r), shared.channels[r]->sensors);
   }
+  shared.published.robots.resize(world.robot_count());
+  publish_snapshot(world, shared.published);
   shared.settled = true;
+}
+
+void publish_snapshot(const ode::PushPullWorld& world, PlantSnapshot& out) noexcept {
+  for (std::size_t r = 0; r < world.robot_count() && r < out.robots.size(); ++r) {
+    const ode::RobotData& d = world.robot_data(r);
+    out.robots[r].soles = {d.right_foot.sole.p_W, d.left_foot.sole.p_W};
+    out.robots[r].hands = {d.grasps[0].hand.p_W, d.grasps[1].hand.p_W};
+  }
+  out.object_p_W = world.object_data().pose.p_W;
+  out.object_tilt_rad = world.object_data().tilt_rad;
 }
 
 void latch_sensors(const ode::RobotData& d, hum::GeneratorIn& in) noexcept {
@@ -285,12 +300,31 @@ void PlantTask::log() noexcept {
   *object_[6] = o.tilt_rad;
 }
 
+void PlantTask::before_step(const rt::CycleTime& /*time*/) noexcept {
+  for (std::size_t r = 0; r < io_.size(); ++r) {
+    const RobotChannel& ch = *shared_.channels[r];
+    io_[r].phi_ref_written = ch.phi_ref_written;
+    if (ch.phi_ref_written) io_[r].phi_ref = ch.phi_ref;
+  }
+}
+
+void PlantTask::after_step(const rt::CycleTime& /*time*/) noexcept {
+  latch();
+  PlantSnapshot& out = shared_.published;
+  publish_snapshot(*shared_.world, out);
+  for (std::size_t r = 0; r < io_.size() && r < out.robots.size(); ++r) {
+    out.robots[r].norm_torque_max = io_[r].norm_torque_max;
+    out.robots[r].norm_torque_mean = io_[r].norm_torque_mean;
+  }
+  ++out.steps;
+}
+
 rt::Status PlantTask::step(const rt::CycleTime& /*time*/) noexcept {
   ode::PushPullWorld& world = *shared_.world;
   shared_.plant_timer.begin();
   for (std::size_t r = 0; r < world.robot_count(); ++r) {
-    RobotChannel& ch = *shared_.channels[r];
-    if (ch.phi_ref_written) world.set_joint_reference(r, ch.phi_ref);
+    RobotIo& io = io_[r];
+    if (io.phi_ref_written) world.set_joint_reference(r, io.phi_ref);
     const ode::JointServo& servo = world.servo(r);
     const ode::RobotData& d = world.robot_data(r);
     double max = 0.0, sum = 0.0;
@@ -302,11 +336,10 @@ rt::Status PlantTask::step(const rt::CycleTime& /*time*/) noexcept {
       max = std::max(max, std::abs(demand));
       sum += std::abs(demand);
     }
-    ch.norm_torque_max = max;
-    ch.norm_torque_mean = n > 0 ? sum / static_cast<double>(n) : 0.0;
+    io.norm_torque_max = max;
+    io.norm_torque_mean = n > 0 ? sum / static_cast<double>(n) : 0.0;
   }
   world.step(dt_s_);
-  latch();
   log();
   *step_us_ = static_cast<double>(shared_.plant_timer.end()) * 1e-3;
   for (std::size_t r = 0; r < world.robot_count(); ++r) {
@@ -328,45 +361,56 @@ void PushPullMetricsTask::configure(rt::TaskSetup& setup) {
 }
 
 rt::Status PushPullMetricsTask::start(const rt::CycleTime& /*time*/) noexcept {
-  const ode::PushPullWorld& world = *shared_.world;
+  const PlantSnapshot& plant = shared_.published;
   for (std::size_t r = 0; r < robots_.size(); ++r) {
-    const ode::RobotData& d = world.robot_data(r);
-    robots_[r].sole0 = {d.right_foot.sole.p_W, d.left_foot.sole.p_W};
-    robots_[r].hand0 = {d.grasps[0].hand.p_W, d.grasps[1].hand.p_W};
+    robots_[r].sole0 = plant.robots[r].soles;
+    robots_[r].hand0 = plant.robots[r].hands;
   }
-  object0_ = world.object_data().pose.p_W;
-  object_tilt0_ = world.object_data().tilt_rad;
+  object0_ = plant.object_p_W;
+  object_tilt0_ = plant.object_tilt_rad;
   wall0_ = std::chrono::steady_clock::now();
   return rt::Status::kOk;
 }
 
 rt::Status PushPullMetricsTask::step(const rt::CycleTime& /*time*/) noexcept {
-  const ode::PushPullWorld& world = *shared_.world;
   std::int64_t control_ns = 0;
   for (std::size_t r = 0; r < robots_.size(); ++r) {
-    const ode::RobotData& d = world.robot_data(r);
     const RobotChannel& ch = *shared_.channels[r];
     PerRobot& m = robots_[r];
     control_ns += ch.timer.last_ns();
-    const Eigen::Vector3d soles[2] = {d.right_foot.sole.p_W, d.left_foot.sole.p_W};
     for (std::size_t f = 0; f < 2; ++f) {
-      m.max_slip_m = std::max(m.max_slip_m, planar_distance(soles[f], m.sole0[f]));
       m.min_cond_N = std::min(m.min_cond_N, ch.out.cond_measured_N[f]);
       m.min_cond_estimated_N = std::min(m.min_cond_estimated_N, ch.out.cond_estimated_N[f]);
     }
-    m.hand_travel_m = 0.5 * (planar_distance(d.grasps[0].hand.p_W, m.hand0[0]) +
-                             planar_distance(d.grasps[1].hand.p_W, m.hand0[1]));
-    m.sum_norm_torque += ch.norm_torque_mean;
-    m.max_norm_torque = std::max(m.max_norm_torque, ch.norm_torque_max);
   }
-  const ode::ObjectData& o = world.object_data();
-  max_tilt_rad_ = std::max(max_tilt_rad_, std::abs(o.tilt_rad - object_tilt0_));
-  transported_m_ = planar_distance(o.pose.p_W, object0_);
+  observe_plant();
   ++cycles_;
   control_cycle_.record(control_ns);
   *control_us_ = static_cast<double>(control_ns) * 1e-3;
   wall_last_ = std::chrono::steady_clock::now();
   return rt::Status::kOk;
+}
+
+void PushPullMetricsTask::stop(const rt::CycleTime& /*time*/) noexcept { observe_plant(); }
+
+void PushPullMetricsTask::observe_plant() noexcept {
+  const PlantSnapshot& plant = shared_.published;
+  if (plant.steps == plant_seen_) return;
+  plant_seen_ = plant.steps;
+  ++plant_steps_;
+  for (std::size_t r = 0; r < robots_.size(); ++r) {
+    const PlantSnapshot::Robot& d = plant.robots[r];
+    PerRobot& m = robots_[r];
+    for (std::size_t f = 0; f < 2; ++f) {
+      m.max_slip_m = std::max(m.max_slip_m, planar_distance(d.soles[f], m.sole0[f]));
+    }
+    m.hand_travel_m =
+        0.5 * (planar_distance(d.hands[0], m.hand0[0]) + planar_distance(d.hands[1], m.hand0[1]));
+    m.sum_norm_torque += d.norm_torque_mean;
+    m.max_norm_torque = std::max(m.max_norm_torque, d.norm_torque_max);
+  }
+  max_tilt_rad_ = std::max(max_tilt_rad_, std::abs(plant.object_tilt_rad - object_tilt0_));
+  transported_m_ = planar_distance(plant.object_p_W, object0_);
 }
 
 void PushPullMetricsTask::report(rt::Metrics& metrics) const {
@@ -380,7 +424,7 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
     metrics.set("min_cond_" + role + "_N", m.min_cond_N);
     metrics.set("min_cond_estimated_" + role + "_N", m.min_cond_estimated_N);
     metrics.set("avg_norm_torque_" + role,
-                cycles_ > 0 ? m.sum_norm_torque / static_cast<double>(cycles_) : 0.0);
+                plant_steps_ > 0 ? m.sum_norm_torque / static_cast<double>(plant_steps_) : 0.0);
     metrics.set("max_abs_norm_torque_" + role, m.max_norm_torque);
     metrics.set("hand_travel_" + role + "_m", m.hand_travel_m);
     max_norm = std::max(max_norm, m.max_norm_torque);

@@ -7,7 +7,12 @@
 //                      phi_ref, steps once, latches the sensors (joints, wrist and foot F/T,
 //                      poses) at the end of its step, as a rig latches on SYNC;
 //   push_pull_metrics  the scenario's metrics (summary.json) and the control-side cycle time.
-// So the generators act on measurements one period old, the plant's transport delay.
+// So the generators act on measurements one period old, the plant's transport delay. With the
+// executive's concurrent_hardware, the plant steps on the hardware thread beside the generators,
+// on the phi_ref they wrote in the previous cycle (one period more, as on a rig whose drives
+// latch a command at the next SYNC); it takes them in before_step and publishes its sensors,
+// the servo demand and the poses the metrics read in after_step, so no task reads the world
+// while it steps.
 #include <Eigen/Core>
 #include <array>
 #include <chrono>
@@ -50,6 +55,10 @@ class StepTimer {
 // l_hand). Both sides use "force on the robot", so nothing changes sign. No allocation.
 void latch_sensors(const plant::ode::RobotData& robot, control::humanoid::GeneratorIn& in) noexcept;
 
+// The metrics' poses from the world as it stands (no allocation; out.robots sized by the caller).
+struct PlantSnapshot;
+void publish_snapshot(const plant::ode::PushPullWorld& world, PlantSnapshot& out) noexcept;
+
 // One robot's wiring between the plant and its generator.
 struct RobotChannel {
   explicit RobotChannel(const control::humanoid::GeneratorModel& model)
@@ -61,10 +70,25 @@ struct RobotChannel {
   std::uint64_t failures_before_run{0};    // fallback cycles of the configure-time step
   std::uint64_t relaxed_before_run{0};     // relaxed-QP cycles of the configure-time step
   StepTimer timer;                         // the generator's step (the QP included)
-  // The servo demand of eq. 4.13 at the plant's step, P (phi_ref - phi) / tau_max, before the
-  // plant's clamp (written by the plant each cycle): what the reference clamp of eq. 4.14 bounds.
-  double norm_torque_max{0.0};
-  double norm_torque_mean{0.0};
+};
+
+// What the plant publishes for the metrics each cycle (after its step): the poses the metrics
+// read, so that they never read the world while a concurrent step moves it.
+struct PlantSnapshot {
+  struct Robot {
+    std::array<Eigen::Vector3d, 2> soles{};  // right, left (world)
+    std::array<Eigen::Vector3d, 2> hands{};  // r_hand, l_hand grasps (world)
+    // The servo demand of eq. 4.13 at the step, P (phi_ref - phi) / tau_max over the joints,
+    // before the plant's clamp: what the reference clamp of eq. 4.14 bounds.
+    double norm_torque_max{0.0};
+    double norm_torque_mean{0.0};
+  };
+  std::vector<Robot> robots;
+  Eigen::Vector3d object_p_W{Eigen::Vector3d::Zero()};
+  double object_tilt_rad{0.0};
+  // Plant steps published so far (0: the settled world). The metrics count each step once,
+  // whether it was published in the cycle that ran it (sequential) or the next (concurrent).
+  std::uint64_t steps{0};
 };
 
 // What the tasks share (kept alive by Scenario::shared).
@@ -74,6 +98,7 @@ struct PushPullShared {
   std::vector<control::humanoid::GeneratorModel> generators;  // one per robot, world order
   std::vector<std::unique_ptr<RobotChannel>> channels;
   StepTimer plant_timer;
+  PlantSnapshot published;  // written by the plant's after_step (and settle_world)
   bool settled{false};  // settle_world has run (the first task to configure runs it)
 };
 
@@ -131,9 +156,12 @@ class PlantTask final : public rt::Task {
   explicit PlantTask(PushPullShared& shared) : shared_(shared) {}
   [[nodiscard]] const char* name() const noexcept override { return "plant"; }
   [[nodiscard]] bool stands_in_for_hardware() const noexcept override { return true; }
+  [[nodiscard]] bool steps_concurrently() const noexcept override { return true; }
   // Settles the world (model.settle_s with phi_ref = q0) and latches the first sensors.
   void configure(rt::TaskSetup& setup) override;
+  void before_step(const rt::CycleTime& time) noexcept override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
+  void after_step(const rt::CycleTime& time) noexcept override;
   void report(rt::Metrics& metrics) const override;
 
  private:
@@ -144,10 +172,19 @@ class PlantTask final : public rt::Task {
     std::array<double*, 12> positions{};  // r_hand, l_hand, r_sole, l_sole: x y z (world)
     std::array<double*, 3> base{};
   };
+  // What the step touches apart from the channels: the references taken in by before_step and
+  // the servo demand it computes, published by after_step.
+  struct RobotIo {
+    Eigen::VectorXd phi_ref;
+    bool phi_ref_written{false};
+    double norm_torque_max{0.0};
+    double norm_torque_mean{0.0};
+  };
   void latch() noexcept;
   void log() noexcept;
 
   PushPullShared& shared_;
+  std::vector<RobotIo> io_;
   double dt_s_{0.001};
   std::vector<RobotSignals> signals_;
   std::array<double*, 7> object_{};  // x y z, roll pitch yaw, tilt
@@ -161,9 +198,12 @@ class PushPullMetricsTask final : public rt::Task {
   void configure(rt::TaskSetup& setup) override;
   rt::Status start(const rt::CycleTime& time) noexcept override;
   rt::Status step(const rt::CycleTime& time) noexcept override;
+  // Counts the plant's last step, published after the metrics' last step when it is concurrent.
+  void stop(const rt::CycleTime& time) noexcept override;
   void report(rt::Metrics& metrics) const override;
 
  private:
+  void observe_plant() noexcept;  // once per published plant step
   struct PerRobot {
     std::array<Eigen::Vector3d, 2> sole0{}, hand0{};
     double max_slip_m{0.0};
@@ -181,6 +221,8 @@ class PushPullMetricsTask final : public rt::Task {
   double max_tilt_rad_{0.0};
   double transported_m_{0.0};
   std::uint64_t cycles_{0};
+  std::uint64_t plant_steps_{0};  // plant steps observed (the average's count)
+  std::uint64_t plant_seen_{0};   // PlantSnapshot::steps at the last observation
   std::chrono::steady_clock::time_point wall0_{}, wall_last_{};
   rt::LogHistogram control_cycle_;  // every task of the cycle but the plant
   double* control_us_{nullptr};

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,15 +34,28 @@ class CsvWriter final : public rt::RowSink {
     csv_ = nullptr;
   }
 
+  // The same text as fprintf's "%.9g" per value, by std::to_chars into one line and one write:
+  // two robots log ~500 values a cycle, and fprintf's per-call cost made the CSV writer the
+  // third busiest thread of a two-robot run (it shares the cores with the cycle).
   void on_row(const rt::RowView& row) override {
     if (csv_ == nullptr) return;
     std::fprintf(csv_, "%llu,%.6f", static_cast<unsigned long long>(row.cycle), row.time_s);
-    for (std::size_t i = 0; i < columns_; ++i) std::fprintf(csv_, ",%.9g", row.values[i]);
-    std::fputc('\n', csv_);
+    line_.resize(columns_ * kMaxChars + 1);
+    char* out = line_.data();
+    char* const end = line_.data() + line_.size();
+    for (std::size_t i = 0; i < columns_; ++i) {
+      *out++ = ',';
+      out = std::to_chars(out, end, row.values[i], std::chars_format::general, 9).ptr;
+    }
+    *out++ = '\n';
+    std::fwrite(line_.data(), 1, static_cast<std::size_t>(out - line_.data()), csv_);
   }
 
  private:
+  // ',' and the longest %.9g: sign, 9 digits, point, e-308 (16), with room to spare.
+  static constexpr std::size_t kMaxChars = 24;
   std::size_t columns_;
+  std::string line_;
   std::FILE* csv_ = nullptr;
 };
 

@@ -58,6 +58,7 @@ std::string summary_json(const Scenario& scenario, const rt::ExecutiveConfig& co
   out << "  \"clock\": " << quote(config.clock == rt::ClockKind::kStepped ? "stepped" : "realtime") << ",\n";
   out << "  \"period_s\": " << number(static_cast<double>(config.period_ns) * 1e-9) << ",\n";
   out << "  \"duration_s\": " << number(config.duration_s) << ",\n";
+  out << "  \"concurrent_hardware\": " << (config.concurrent_hardware ? "true" : "false") << ",\n";
   out << "  \"state\": " << quote(rt::to_string(r.state)) << ",\n";
   out << "  \"faults\": [";
   if (!r.fault.empty()) out << quote(r.fault);

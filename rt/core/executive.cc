@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include "rt/core/alloc_guard.h"
 #include "rt/core/cycle_clock.h"
@@ -14,6 +15,17 @@ Executive::Executive(const ExecutiveConfig& config, std::vector<Task*> tasks)
   stats_->task_count = tasks_.size();
   stats_->task_time = std::make_unique<LogHistogram[]>(tasks_.size());
   for (Task* task : tasks_) hardware_stand_in_.push_back(task->stands_in_for_hardware());
+  is_concurrent_.assign(tasks_.size(), false);
+  if (config_.concurrent_hardware) {
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+      if (hardware_stand_in_[i] && tasks_[i]->steps_concurrently()) {
+        concurrent_.push_back(i);
+        is_concurrent_[i] = true;
+      }
+    }
+  }
+  hardware_status_.assign(concurrent_.size(), Status::kOk);
+  hardware_step_ns_.assign(concurrent_.size(), 0);
   if (config_.period_ns <= 0) throw std::invalid_argument("executive: period must be positive");
   if (config_.log_every_n_cycles < 1) config_.log_every_n_cycles = 1;
   if (!(config_.row_buffer_s > 0.0)) {
@@ -77,8 +89,90 @@ void Executive::latch_fault(const CycleTime& time, const char* who, const char* 
              time.time_s, who, reason);
 }
 
+namespace {
+
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
+
+void Executive::hardware_thread_main() {
+  if (config_.clock == ClockKind::kRealtime) {
+    // Its own CPU (not the cycle thread's), SCHED_FIFO at the same priority; the process-wide
+    // steps are the cycle thread's.
+    RtSetupConfig rt = config_.rt;
+    rt.cpu = -1;
+    rt.lock_memory = false;
+    rt.heap_reserve_bytes = 0;
+    hardware_report_ = prepare_this_thread(rt);
+    for (RtStepResult& step : hardware_report_.steps) step.step = "hardware-thread " + step.step;
+  }
+  mark_this_thread_rt(true);
+  hardware_ready_.store(true, std::memory_order_release);
+  std::uint32_t seen = 0;
+  for (;;) {
+    kick_.wait(seen, std::memory_order_acquire);
+    const std::uint32_t kick = kick_.load(std::memory_order_acquire);
+    if (hardware_quit_.load(std::memory_order_acquire)) break;
+    if (kick == seen) continue;  // spurious wake-up
+    seen = kick;
+    for (std::size_t k = 0; k < concurrent_.size(); ++k) {
+      const std::int64_t t0 = monotonic_now_ns();
+      hardware_status_[k] = tasks_[concurrent_[k]]->step(hardware_time_);
+      hardware_step_ns_[k] = monotonic_now_ns() - t0;
+    }
+    done_.store(kick, std::memory_order_release);
+    done_.notify_one();
+  }
+  mark_this_thread_rt(false);
+}
+
+void Executive::kick_hardware(const CycleTime& time) noexcept {
+  hardware_time_ = time;
+  kick_.fetch_add(1, std::memory_order_release);
+  kick_.notify_one();
+}
+
+void Executive::wait_for_hardware() noexcept {
+  // The hardware thread usually finishes while the other tasks step; spin briefly, then sleep
+  // on the counter (a loaded machine may have descheduled it).
+  const std::uint32_t target = kick_.load(std::memory_order_relaxed);
+  int spins = 0;
+  for (std::uint32_t v = done_.load(std::memory_order_acquire); v != target;
+       v = done_.load(std::memory_order_acquire)) {
+    if (spins < 20000) {
+      ++spins;
+      cpu_relax();
+    } else {
+      done_.wait(v, std::memory_order_acquire);
+    }
+  }
+}
+
 void Executive::cycle_thread_main() {
+  // The hardware thread is started before this thread takes its CPU and priority, so that it
+  // inherits neither.
+  std::thread hardware;
+  if (!concurrent_.empty()) {
+    hardware = std::thread([this] { hardware_thread_main(); });
+    while (!hardware_ready_.load(std::memory_order_acquire)) std::this_thread::yield();
+  }
+  struct JoinHardware {
+    Executive& e;
+    std::thread& t;
+    ~JoinHardware() {
+      if (!t.joinable()) return;
+      e.hardware_quit_.store(true, std::memory_order_release);
+      e.kick_.fetch_add(1, std::memory_order_release);
+      e.kick_.notify_one();
+      t.join();
+    }
+  } join_hardware{*this, hardware};
   if (config_.clock == ClockKind::kRealtime) thread_report_ = prepare_this_thread(config_.rt);
+  thread_report_.append(hardware_report_);
   const std::uint64_t allocations_before = rt_allocation_count();
   mark_this_thread_rt(true);
   apply(Event::kArm);
@@ -136,10 +230,19 @@ void Executive::cycle_thread_main() {
         }
       }
       if (!fault_latched_) {
+        // Concurrent hardware: take in what the others wrote last cycle, then step beside them.
+        const bool concurrent = !concurrent_.empty();
+        if (concurrent) {
+          for (std::size_t i : concurrent_) tasks_[i]->before_step(time);
+          kick_hardware(time);
+        }
         std::int64_t before_ns = monotonic_now_ns();
         std::int64_t control_ns = 0;
         for (std::size_t i = 0; i < tasks_.size(); ++i) {
+          if (is_concurrent_[i]) continue;
+          tasks_[i]->before_step(time);
           const Status status = tasks_[i]->step(time);
+          if (status == Status::kOk) tasks_[i]->after_step(time);
           const std::int64_t after_ns = monotonic_now_ns();
           stats_->task_time[i].record(after_ns - before_ns);
           if (!hardware_stand_in_[i]) control_ns += after_ns - before_ns;
@@ -147,6 +250,18 @@ void Executive::cycle_thread_main() {
           if (status != Status::kOk) {
             latch_fault(time, tasks_[i]->name(), tasks_[i]->fault_reason());
             break;
+          }
+        }
+        if (concurrent) {
+          wait_for_hardware();
+          for (std::size_t k = 0; k < concurrent_.size(); ++k) {
+            const std::size_t i = concurrent_[k];
+            stats_->task_time[i].record(hardware_step_ns_[k]);
+            if (hardware_status_[k] == Status::kOk) {
+              tasks_[i]->after_step(time);
+            } else {
+              latch_fault(time, tasks_[i]->name(), tasks_[i]->fault_reason());
+            }
           }
         }
         stats_->control_time.record(control_ns);

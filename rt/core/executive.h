@@ -115,6 +115,10 @@ class Executive {
   enum class Request : std::uint8_t { kStart, kStop };
 
   void cycle_thread_main();
+  // The hardware thread (concurrent_hardware): steps the concurrent tasks on each kick.
+  void hardware_thread_main();
+  void kick_hardware(const CycleTime& time) noexcept;
+  void wait_for_hardware() noexcept;
   void apply(Event event) noexcept;
   void latch_fault(const CycleTime& time, const char* who, const char* reason) noexcept;
   std::size_t drain_sinks();  // run()'s thread: every sink's waiting rows
@@ -140,6 +144,20 @@ class Executive {
   bool fault_latched_ = false;  // RT thread only
   FaultText fault_;             // written by the RT thread before it publishes a terminal state
   RtSetupReport thread_report_;  // written by the cycle thread before thread_ready_
+
+  // Concurrent hardware: the tasks that step on the hardware thread (indices into tasks_), what
+  // it hands back, and the hand-over. kick_ counts the steps asked for, done_ the steps done;
+  // time_, status_ and step_ns_ are written before the release store that publishes them.
+  std::vector<std::size_t> concurrent_;
+  std::vector<bool> is_concurrent_;  // per task
+  std::vector<Status> hardware_status_;
+  std::vector<std::int64_t> hardware_step_ns_;
+  CycleTime hardware_time_{};
+  std::atomic<std::uint32_t> kick_{0};
+  std::atomic<std::uint32_t> done_{0};
+  std::atomic<bool> hardware_quit_{false};
+  std::atomic<bool> hardware_ready_{false};
+  RtSetupReport hardware_report_;  // written by the hardware thread before hardware_ready_
 };
 
 }  // namespace moth::rt

@@ -31,6 +31,10 @@ struct ExecutiveConfig {
   double safe_stop_timeout_s = 2.0;    // longest safe stop before a forced stop (and a fault)
   int log_every_n_cycles = 1;          // log.csv decimation (1: every cycle)
   double row_buffer_s = 1.0;           // each row consumer's ring holds this much of logged rows
+  // Hardware stand-ins that can (Task::steps_concurrently) step on a thread of their own, beside
+  // the other tasks, as the hardware they stand in for runs beside the controller: what the
+  // others write in a cycle reaches them in the next one (README.md, "Concurrent hardware").
+  bool concurrent_hardware = false;
   RtSetupConfig rt;
 };
 

@@ -70,6 +70,17 @@ class Task {
   // executive leaves its step time out of control_time: what the cycle costs on the rig.
   [[nodiscard]] virtual bool stands_in_for_hardware() const noexcept { return false; }
 
+  // A hardware stand-in that can step on the executive's hardware thread, concurrently with the
+  // other tasks (ExecutiveConfig::concurrent_hardware). Such a task keeps what its step touches
+  // apart from what the others read and write: before_step() takes in what they wrote, and
+  // after_step() publishes what the step produced; both run on the cycle thread while no other
+  // task runs (before the hardware thread is started on step(), after it is done). Run
+  // sequentially, the three are called back to back at the task's place in the order, so the
+  // task behaves the same either way but for the one cycle its inputs wait when concurrent.
+  [[nodiscard]] virtual bool steps_concurrently() const noexcept { return false; }
+  virtual void before_step(const CycleTime& /*time*/) noexcept {}
+  virtual void after_step(const CycleTime& /*time*/) noexcept {}
+
   // Why the last start/step returned kFault. Fixed storage; valid until the next call.
   [[nodiscard]] const char* fault_reason() const noexcept { return fault_.text; }
 

@@ -5,6 +5,7 @@
 // answer at all, the fallback brakes the reference velocity instead of keeping it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "control/humanoid/joint_limits.h"
@@ -96,6 +97,30 @@ TEST_F(Feasibility, ZeroDampingIsTheOldHold) {
   step(*model_, *data_, *in_, *out_);
   ASSERT_TRUE(out_->fallback);
   for (int j = 0; j < model_->n; ++j) EXPECT_NEAR(out_->phi_dot_ref[j], 0.1, 1e-12) << j;
+}
+
+// command_latency_s: the reference acts that much later, so eq. 4.14's window is taken around
+// phi + latency * phi_dot. A reference pushed far up is clamped to that window's top, not to the
+// measured angle's; with no latency, to the measured one's.
+TEST_F(Feasibility, TheTorqueWindowIsTakenWhereTheReferenceActs) {
+  for (const double latency_s : {0.0, 0.001}) {
+    GeneratorConfig c = config_of(GeneratorKind::kQp);
+    c.relaxed_slack_weight = 0.0;
+    c.fallback_damping_per_s = 0.0;  // the hold: phi_ddot = 0, the reference coasts
+    c.command_latency_s = latency_s;
+    build(c);
+    const int n = model_->n;
+    in_->v.tail(n).setConstant(2.0);         // every joint turning at 2 rad/s
+    data_->phi_dot_ref.setConstant(1000.0);  // a reference that would leave any window
+    step(*model_, *data_, *in_, *out_);
+    for (int j = 0; j < n; ++j) {
+      const double phi = in_->q.tail(n)[j] + latency_s * 2.0;
+      const double top =
+          std::min(phi + model_->tau_max_Nm[j] / model_->servo_gain[j], model_->position_max[j]);
+      if (phi > model_->position_max[j]) continue;  // the pull-back case, not this test's
+      EXPECT_NEAR(out_->phi_ref[j], top, 1e-12) << latency_s << " s, joint " << j;
+    }
+  }
 }
 
 }  // namespace

@@ -10,3 +10,6 @@ if(MOTH_HUMANOID_THESIS_TESTS)
   moth_add_test(hil_humanoid_thesis_test SOURCES push_pull_thesis_test.cc LIBS moth_hil_catalog
                 LABELS slow threaded TIMEOUT 300)
 endif()
+# The two-robot files' plant on the hardware thread: short, threaded (TSan checks the hand-over).
+moth_add_test(hil_humanoid_concurrent_plant_test SOURCES concurrent_plant_test.cc
+              LIBS moth_hil_catalog LABELS integration threaded TIMEOUT 300)

@@ -79,6 +79,23 @@ TEST(CombinedScenario, RefusesTwoPartsWithTheSameTaskNames) {
   EXPECT_THAT(error, HasSubstr("task 'plant' is already in an earlier part"));
 }
 
+// push-pull-2robots-qp.yaml runs its plant concurrently; a combination that does not would run
+// it otherwise than its own file, so it is refused at the part's executive key. A part whose
+// tasks cannot step concurrently (the demo) may disagree: nothing changes for it.
+TEST(CombinedScenario, RefusesAPartWhosePlantWouldStepOtherwise) {
+  const std::string error =
+      load_error(write_temp("sequential.yaml", "kind: combined\nduration_s: 1\nparts: [" +
+                                                   kScenarios + "push-pull-2robots-qp.yaml]\n"));
+  EXPECT_THAT(error, HasSubstr("push-pull-2robots-qp.yaml"));
+  EXPECT_THAT(error,
+              HasSubstr("expected the combined file's concurrent_hardware, false, got true"));
+  EXPECT_NO_THROW(
+      load_scenario(write_temp("demo-concurrent.yaml",
+                               "kind: combined\nduration_s: 1\nexecutive: {concurrent_hardware: "
+                               "true}\nparts: [" +
+                                   kScenarios + "demo.yaml]\n")));
+}
+
 TEST(CombinedScenario, RefusesAnotherPeriodANestedCombinationAndAMissingFile) {
   const std::string slow =
       write_temp("slow.yaml", "kind: demo\nduration_s: 1\nexecutive: {period_s: 0.002}\n");

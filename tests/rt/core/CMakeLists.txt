@@ -6,3 +6,4 @@ moth_add_test(rt_row_fanout_test SOURCES row_fanout_test.cc LIBS moth_rt_core
               LABELS unit threaded)
 moth_add_test(rt_input_registry_test SOURCES input_registry_test.cc LIBS moth_rt_core
               LABELS unit threaded)
+moth_add_test(rt_concurrent_hardware_test SOURCES concurrent_hardware_test.cc LIBS moth_rt_core LABELS unit threaded)
