@@ -118,7 +118,8 @@ struct GeneratorConfig {
   Eigen::VectorXd servo_gain_Nm_per_rad;
   // How much later than the measurement the reference acts beyond the next step: 0 when the
   // plant steps on phi_ref in the cycle it was written, one period when it steps concurrently
-  // (hil/humanoid/README.md). The torque window of eq. 4.14 (and eq. 4.16's position term) is
+  // (hil/humanoid/README.md; GeneratorTask sets it at configure from the executive's mode).
+  // The torque window of eq. 4.14 (and eq. 4.16's position term) is
   // taken around phi + latency * phi_dot, the angle when the reference acts, so that the servo
   // demand P (phi_ref - phi) stays within tau_max there.
   double command_latency_s{0.0};

@@ -14,10 +14,6 @@ void build_push_pull_scenario(config::Map& root, const config::Document& doc, Sc
   const double period_s = static_cast<double>(out.executive.period_ns) * 1e-9;
   shared->model = read_push_pull(root, doc, period_s);
   if (doc.has_errors()) return;  // load_scenario reports them all
-  // With the plant on the hardware thread a reference acts one period later (README.md).
-  if (out.executive.concurrent_hardware) {
-    for (auto& robot : shared->model.robots) robot.generator.command_latency_s = period_s;
-  }
   // The world and the generators are built here, not at configure, so `moth check-config`
   // finds what only the models can refuse (a frame, a pose whose soles cannot stand flat).
   try {

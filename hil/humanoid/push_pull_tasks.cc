@@ -64,6 +64,11 @@ std::size_t GeneratorTask::write_qps(const std::string& path, const std::string&
 }
 
 void GeneratorTask::configure(rt::TaskSetup& setup) {
+  // With the plant on the hardware thread a reference acts one period later (README.md): eq.
+  // 4.14's window is then taken where the joint will be (GeneratorConfig::command_latency_s).
+  const double latency_s = setup.concurrent_hardware ? setup.period_s : 0.0;
+  shared_.generators[robot_].config.command_latency_s = latency_s;
+  if (shadow_) shadow_->model.config.command_latency_s = latency_s;
   const hum::GeneratorModel& model = shared_.generators[robot_];
   RobotChannel& ch = *shared_.channels[robot_];
   const std::string p = shared_.model.robots[robot_].name + "_";
@@ -197,7 +202,7 @@ void PlantTask::configure(rt::TaskSetup& setup) {
     }
     signals_.push_back(std::move(s));
     RobotIo io;
-    io.phi_ref = Eigen::VectorXd::Zero(world.robot_data(r).q_rad.size());
+    io.phi_ref = Eigen::VectorXd::Zero(shared_.channels[r]->phi_ref.size());  // copied as is
     io_.push_back(std::move(io));
   }
   const char* object[7] = {"object_x_m",      "object_y_m",       "object_z_m",
@@ -299,6 +304,8 @@ void PlantTask::log() noexcept {
   *object_[5] = std::atan2(R(1, 0), R(0, 0));
   *object_[6] = o.tilt_rad;
 }
+
+void PlantTask::prepare_thread() { ode::ensure_ode_initialized(); }
 
 void PlantTask::before_step(const rt::CycleTime& /*time*/) noexcept {
   for (std::size_t r = 0; r < io_.size(); ++r) {

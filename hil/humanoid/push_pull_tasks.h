@@ -157,6 +157,7 @@ class PlantTask final : public rt::Task {
   [[nodiscard]] const char* name() const noexcept override { return "plant"; }
   [[nodiscard]] bool stands_in_for_hardware() const noexcept override { return true; }
   [[nodiscard]] bool steps_concurrently() const noexcept override { return true; }
+  void prepare_thread() override;  // ODE's per-thread data on the thread that steps it
   // Settles the world (model.settle_s with phi_ref = q0) and latches the first sensors.
   void configure(rt::TaskSetup& setup) override;
   void before_step(const rt::CycleTime& time) noexcept override;

@@ -1,7 +1,12 @@
 #include "rt/core/executive.h"
 
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 #include <thread>
 
@@ -37,7 +42,8 @@ Executive::~Executive() = default;
 
 void Executive::configure() {
   if (configured_) throw std::logic_error("executive: configured twice");
-  TaskSetup setup{signals_, static_cast<double>(config_.period_ns) * 1e-9, config_.clock, &inputs_};
+  TaskSetup setup{signals_, static_cast<double>(config_.period_ns) * 1e-9, config_.clock, &inputs_,
+                  !concurrent_.empty()};
   for (Task* task : tasks_) {
     try {
       task->configure(setup);
@@ -94,8 +100,33 @@ namespace {
 inline void cpu_relax() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
 #endif
 }
+
+// The hand-over waits on the kernel futex directly, not std::atomic::wait: it needs a timeout,
+// and the waker must wake exactly this waiter (libstdc++ keeps its waiter count in a pool shared
+// by the process and may skip the wake-up for a waiter it does not know of). No user-space lock.
+// Returns when *word != expected, on a wake-up, a signal or the timeout (the caller re-checks).
+void futex_wait(std::atomic<std::uint32_t>& word, std::uint32_t expected,
+                std::int64_t timeout_ns) noexcept {
+  static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t));
+  timespec timeout{static_cast<time_t>(timeout_ns / 1'000'000'000),
+                   static_cast<long>(timeout_ns % 1'000'000'000)};
+  (void)syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAIT_PRIVATE, expected,
+                timeout_ns >= 0 ? &timeout : nullptr, nullptr, 0);
+}
+
+void futex_wake(std::atomic<std::uint32_t>& word) noexcept {
+  (void)syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE_PRIVATE, 1, nullptr,
+                nullptr, 0);
+}
+
+// A concurrent step that has not finished after this long is a fault (the plant hung).
+constexpr std::int64_t kHardwareStepTimeoutNs = 2'000'000'000;
+// The cycle thread spins this long for the hardware thread before it sleeps on the futex.
+constexpr std::int64_t kHardwareSpinNs = 50'000;
 
 }  // namespace
 
@@ -110,14 +141,17 @@ void Executive::hardware_thread_main() {
     hardware_report_ = prepare_this_thread(rt);
     for (RtStepResult& step : hardware_report_.steps) step.step = "hardware-thread " + step.step;
   }
+  for (std::size_t i : concurrent_) tasks_[i]->prepare_thread();
   mark_this_thread_rt(true);
   hardware_ready_.store(true, std::memory_order_release);
   std::uint32_t seen = 0;
   for (;;) {
-    kick_.wait(seen, std::memory_order_acquire);
-    const std::uint32_t kick = kick_.load(std::memory_order_acquire);
+    std::uint32_t kick = kick_.load(std::memory_order_acquire);
+    while (kick == seen) {
+      futex_wait(kick_, seen, -1);
+      kick = kick_.load(std::memory_order_acquire);
+    }
     if (hardware_quit_.load(std::memory_order_acquire)) break;
-    if (kick == seen) continue;  // spurious wake-up
     seen = kick;
     for (std::size_t k = 0; k < concurrent_.size(); ++k) {
       const std::int64_t t0 = monotonic_now_ns();
@@ -125,7 +159,7 @@ void Executive::hardware_thread_main() {
       hardware_step_ns_[k] = monotonic_now_ns() - t0;
     }
     done_.store(kick, std::memory_order_release);
-    done_.notify_one();
+    futex_wake(done_);
   }
   mark_this_thread_rt(false);
 }
@@ -133,23 +167,25 @@ void Executive::hardware_thread_main() {
 void Executive::kick_hardware(const CycleTime& time) noexcept {
   hardware_time_ = time;
   kick_.fetch_add(1, std::memory_order_release);
-  kick_.notify_one();
+  futex_wake(kick_);
 }
 
-void Executive::wait_for_hardware() noexcept {
+bool Executive::wait_for_hardware() noexcept {
   // The hardware thread usually finishes while the other tasks step; spin briefly, then sleep
-  // on the counter (a loaded machine may have descheduled it).
+  // on the counter (a loaded machine may have descheduled it), up to the timeout.
   const std::uint32_t target = kick_.load(std::memory_order_relaxed);
-  int spins = 0;
+  const std::int64_t start_ns = monotonic_now_ns();
   for (std::uint32_t v = done_.load(std::memory_order_acquire); v != target;
        v = done_.load(std::memory_order_acquire)) {
-    if (spins < 20000) {
-      ++spins;
+    const std::int64_t waited_ns = monotonic_now_ns() - start_ns;
+    if (waited_ns >= kHardwareStepTimeoutNs) return false;
+    if (waited_ns < kHardwareSpinNs) {
       cpu_relax();
     } else {
-      done_.wait(v, std::memory_order_acquire);
+      futex_wait(done_, v, kHardwareStepTimeoutNs - waited_ns);
     }
   }
+  return true;
 }
 
 void Executive::cycle_thread_main() {
@@ -165,14 +201,18 @@ void Executive::cycle_thread_main() {
     std::thread& t;
     ~JoinHardware() {
       if (!t.joinable()) return;
+      // A hung step (a timeout fault) is waited for here: the thread still owns the task.
       e.hardware_quit_.store(true, std::memory_order_release);
       e.kick_.fetch_add(1, std::memory_order_release);
-      e.kick_.notify_one();
+      futex_wake(e.kick_);
       t.join();
     }
   } join_hardware{*this, hardware};
   if (config_.clock == ClockKind::kRealtime) thread_report_ = prepare_this_thread(config_.rt);
   thread_report_.append(hardware_report_);
+  for (std::size_t i = 0; i < tasks_.size(); ++i) {
+    if (!is_concurrent_[i]) tasks_[i]->prepare_thread();
+  }
   const std::uint64_t allocations_before = rt_allocation_count();
   mark_this_thread_rt(true);
   apply(Event::kArm);
@@ -252,8 +292,12 @@ void Executive::cycle_thread_main() {
             break;
           }
         }
-        if (concurrent) {
-          wait_for_hardware();
+        if (concurrent && !wait_for_hardware()) {
+          // The plant still steps: nothing may touch it (no after_step, no safe-stop steps).
+          hardware_hung_ = true;
+          latch_fault(time, tasks_[concurrent_.front()]->name(),
+                      "hardware thread: step not done within 2 s");
+        } else if (concurrent) {
           for (std::size_t k = 0; k < concurrent_.size(); ++k) {
             const std::size_t i = concurrent_[k];
             stats_->task_time[i].record(hardware_step_ns_[k]);
@@ -279,11 +323,14 @@ void Executive::cycle_thread_main() {
         stopping_since = slot;
       }
       bool all_done = true;
-      for (Task* task : tasks_) {
-        if (task->stopping_step(time) != StopProgress::kDone) all_done = false;
+      for (std::size_t i = 0; i < tasks_.size(); ++i) {
+        if (hardware_hung_ && is_concurrent_[i]) continue;
+        if (tasks_[i]->stopping_step(time) != StopProgress::kDone) all_done = false;
       }
       if (all_done || slot - stopping_since >= stop_timeout_cycles) {
-        for (Task* task : tasks_) task->stop(time);
+        for (std::size_t i = 0; i < tasks_.size(); ++i) {
+          if (!(hardware_hung_ && is_concurrent_[i])) tasks_[i]->stop(time);
+        }
         if (!all_done) {
           if (fault_.empty()) {
             fault_.set("fault at cycle %llu (t=%.3f s): executive: safe stop did not finish within %.3f s",

@@ -118,7 +118,7 @@ class Executive {
   // The hardware thread (concurrent_hardware): steps the concurrent tasks on each kick.
   void hardware_thread_main();
   void kick_hardware(const CycleTime& time) noexcept;
-  void wait_for_hardware() noexcept;
+  bool wait_for_hardware() noexcept;  // false: not done within the timeout
   void apply(Event event) noexcept;
   void latch_fault(const CycleTime& time, const char* who, const char* reason) noexcept;
   std::size_t drain_sinks();  // run()'s thread: every sink's waiting rows
@@ -157,6 +157,7 @@ class Executive {
   std::atomic<std::uint32_t> done_{0};
   std::atomic<bool> hardware_quit_{false};
   std::atomic<bool> hardware_ready_{false};
+  bool hardware_hung_{false};      // cycle thread only: a concurrent step timed out
   RtSetupReport hardware_report_;  // written by the hardware thread before hardware_ready_
 };
 

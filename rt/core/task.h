@@ -44,6 +44,9 @@ struct TaskSetup {
   // Inputs from outside the cycle (input_registry.h). Null only for a task driven by hand,
   // outside an executive (benchmarks); input_registry() throws then.
   InputRegistry* inputs = nullptr;
+  // ExecutiveConfig::concurrent_hardware: the stand-ins that ask step beside the other tasks,
+  // so what a task writes in cycle k reaches them in k+1 (a controller may compensate).
+  bool concurrent_hardware = false;
 
   [[nodiscard]] InputRegistry& input_registry() const {
     if (inputs == nullptr) throw std::logic_error("no input registry (task outside an executive)");
@@ -77,7 +80,11 @@ class Task {
   // task runs (before the hardware thread is started on step(), after it is done). Run
   // sequentially, the three are called back to back at the task's place in the order, so the
   // task behaves the same either way but for the one cycle its inputs wait when concurrent.
+  // stopping_step() and stop() always run on the cycle thread, without the two hooks.
   [[nodiscard]] virtual bool steps_concurrently() const noexcept { return false; }
+  // Called once on the thread that will step the task (the cycle thread, or the hardware thread
+  // for a concurrent one) before it is marked RT: per-thread set-up of a library (may allocate).
+  virtual void prepare_thread() {}
   virtual void before_step(const CycleTime& /*time*/) noexcept {}
   virtual void after_step(const CycleTime& /*time*/) noexcept {}
 

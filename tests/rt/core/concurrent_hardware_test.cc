@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -25,28 +27,55 @@ struct Channel {
   std::int64_t measurement{-1};  // published by the plant's after_step: the command it stepped on
 };
 
+// At cycle 5, each task of the pair marks that it entered its step and waits (at most 1 s) for
+// the other's mark: only steps that really overlap both see the other's.
+struct Rendezvous {
+  std::atomic<bool> controller_in{false}, plant_in{false};
+  bool controller_saw_plant{false}, plant_saw_controller{false};
+  static bool await(const std::atomic<bool>& flag) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    while (!flag.load(std::memory_order_acquire)) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+    }
+    return true;
+  }
+};
+
 class ControllerTask final : public Task {
  public:
-  explicit ControllerTask(Channel& channel) : channel_(channel) {}
+  explicit ControllerTask(Channel& channel, Rendezvous* meet = nullptr,
+                          std::int64_t fault_at_cycle = -1)
+      : channel_(channel), meet_(meet), fault_at_cycle_(fault_at_cycle) {}
   const char* name() const noexcept override { return "controller"; }
   void configure(TaskSetup& setup) override { seen_ = setup.signals.add("measurement_seen"); }
   Status step(const CycleTime& t) noexcept override {
+    if (meet_ != nullptr && t.cycle == 5) {
+      meet_->controller_in.store(true, std::memory_order_release);
+      meet_->controller_saw_plant = Rendezvous::await(meet_->plant_in);
+    }
     *seen_ = static_cast<double>(channel_.measurement);
-    measurements[t.cycle] = channel_.measurement;
+    if (t.cycle < measurements.size()) measurements[t.cycle] = channel_.measurement;
     channel_.command = static_cast<std::int64_t>(t.cycle);
+    if (static_cast<std::int64_t>(t.cycle) == fault_at_cycle_) {
+      fault_.set("test fault beside the concurrent step");
+      return Status::kFault;
+    }
     return Status::kOk;
   }
-  std::vector<std::int64_t> measurements = std::vector<std::int64_t>(100, -2);
+  std::vector<std::int64_t> measurements = std::vector<std::int64_t>(2000, -2);
 
  private:
   Channel& channel_;
+  Rendezvous* meet_;
+  std::int64_t fault_at_cycle_;
   double* seen_{nullptr};
 };
 
 class PlantTask final : public Task {
  public:
-  explicit PlantTask(Channel& channel, std::int64_t fault_at_cycle = -1, bool concurrent = true)
-      : channel_(channel), fault_at_cycle_(fault_at_cycle), concurrent_(concurrent) {}
+  explicit PlantTask(Channel& channel, std::int64_t fault_at_cycle = -1, bool concurrent = true,
+                     Rendezvous* meet = nullptr)
+      : channel_(channel), fault_at_cycle_(fault_at_cycle), concurrent_(concurrent), meet_(meet) {}
   const char* name() const noexcept override { return "plant"; }
   bool stands_in_for_hardware() const noexcept override { return true; }
   bool steps_concurrently() const noexcept override { return concurrent_; }
@@ -55,10 +84,15 @@ class PlantTask final : public Task {
     input_ = channel_.command;
     hook_thread_ok = hook_thread_ok && std::this_thread::get_id() == cycle_thread_;
   }
+  void prepare_thread() override { prepared_on = std::this_thread::get_id(); }
   Status step(const CycleTime& t) noexcept override {
     if (t.cycle == 0) step_thread = std::this_thread::get_id();
+    if (meet_ != nullptr && t.cycle == 5) {
+      meet_->plant_in.store(true, std::memory_order_release);
+      meet_->plant_saw_controller = Rendezvous::await(meet_->controller_in);
+    }
     *stepped_on_ = static_cast<double>(input_);
-    commands[t.cycle] = input_;
+    if (t.cycle < commands.size()) commands[t.cycle] = input_;
     output_ = input_;
     if (static_cast<std::int64_t>(t.cycle) == fault_at_cycle_) {
       fault_.set("test fault in the concurrent step");
@@ -75,14 +109,16 @@ class PlantTask final : public Task {
     return Status::kOk;
   }
   [[nodiscard]] std::thread::id cycle_thread() const { return cycle_thread_; }
-  std::vector<std::int64_t> commands = std::vector<std::int64_t>(100, -2);
+  std::vector<std::int64_t> commands = std::vector<std::int64_t>(2000, -2);
   std::thread::id step_thread;
+  std::thread::id prepared_on;
   bool hook_thread_ok{true};
 
  private:
   Channel& channel_;
   std::int64_t fault_at_cycle_;
   bool concurrent_;
+  Rendezvous* meet_;
   std::int64_t input_{-1}, output_{-1};
   std::thread::id cycle_thread_;
   double* stepped_on_{nullptr};
@@ -130,6 +166,7 @@ TEST(ConcurrentHardware, ConcurrentPlantStepsOnThePreviousCommandOnAnotherThread
   }
   EXPECT_TRUE(plant.hook_thread_ok);  // before_step and after_step on the cycle thread
   EXPECT_NE(plant.step_thread, plant.cycle_thread());
+  EXPECT_EQ(plant.prepared_on, plant.step_thread);  // its per-thread set-up where it steps
   EXPECT_EQ(r.rt_allocations, 0u);
   // Both tasks timed every running cycle; the control time leaves the stand-in out.
   const CycleStats& stats = exec.stats();
@@ -149,6 +186,40 @@ TEST(ConcurrentHardware, AFaultInTheConcurrentStepEndsInASafeStopNamingTheTask) 
   EXPECT_NE(r.fault.find("cycle 7"), std::string::npos) << r.fault;
   EXPECT_NE(r.fault.find("plant: test fault in the concurrent step"), std::string::npos) << r.fault;
   EXPECT_LT(r.cycles, 20u);
+}
+
+// The two steps overlap in time: at cycle 5 each waits for the other to have entered its step,
+// which only a step on another thread can satisfy for the task that steps first.
+TEST(ConcurrentHardware, ThePlantStepsWhileTheOthersStep) {
+  for (const bool concurrent : {true, false}) {
+    Channel channel;
+    Rendezvous meet;
+    ControllerTask controller(channel, &meet);
+    PlantTask plant(channel, -1, true, &meet);
+    Executive exec(config(concurrent, 0.01), {&controller, &plant});
+    RunObserver quiet;
+    const RunResult r = exec.run(quiet);
+    ASSERT_EQ(r.state, State::kStopped) << r.fault;
+    EXPECT_EQ(meet.controller_saw_plant, concurrent);  // sequentially: waited 1 s in vain
+    EXPECT_TRUE(meet.plant_saw_controller);  // sequentially the controller's step came first
+  }
+}
+
+// A fault on the cycle thread while the plant steps beside it: the plant's step is waited for,
+// the run ends in a safe stop naming the faulty task, and the plant never stepped again.
+TEST(ConcurrentHardware, AFaultBesideTheConcurrentStepEndsInASafeStop) {
+  Channel channel;
+  ControllerTask controller(channel, nullptr, 9);
+  PlantTask plant(channel);
+  Executive exec(config(true, 1.0), {&controller, &plant});
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
+  EXPECT_EQ(r.state, State::kFault);
+  EXPECT_NE(r.fault.find("cycle 9 (t=0.009 s): controller: test fault beside the concurrent step"),
+            std::string::npos)
+      << r.fault;
+  EXPECT_EQ(plant.commands[9], 8);    // cycle 9's step ran, on cycle 8's command
+  EXPECT_EQ(plant.commands[10], -2);  // and none after it
 }
 
 // The flag moves only the stand-ins that say steps_concurrently(): one that does not steps in
