@@ -404,7 +404,6 @@ void PushPullMetricsTask::observe_plant() noexcept {
   const PlantSnapshot& plant = shared_.published;
   if (plant.steps == plant_seen_) return;
   plant_seen_ = plant.steps;
-  ++plant_steps_;
   for (std::size_t r = 0; r < robots_.size(); ++r) {
     const PlantSnapshot::Robot& d = plant.robots[r];
     PerRobot& m = robots_[r];
@@ -431,7 +430,7 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
     metrics.set("min_cond_" + role + "_N", m.min_cond_N);
     metrics.set("min_cond_estimated_" + role + "_N", m.min_cond_estimated_N);
     metrics.set("avg_norm_torque_" + role,
-                plant_steps_ > 0 ? m.sum_norm_torque / static_cast<double>(plant_steps_) : 0.0);
+                plant_seen_ > 0 ? m.sum_norm_torque / static_cast<double>(plant_seen_) : 0.0);
     metrics.set("max_abs_norm_torque_" + role, m.max_norm_torque);
     metrics.set("hand_travel_" + role + "_m", m.hand_travel_m);
     max_norm = std::max(max_norm, m.max_norm_torque);

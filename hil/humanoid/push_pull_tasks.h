@@ -55,10 +55,6 @@ class StepTimer {
 // l_hand). Both sides use "force on the robot", so nothing changes sign. No allocation.
 void latch_sensors(const plant::ode::RobotData& robot, control::humanoid::GeneratorIn& in) noexcept;
 
-// The metrics' poses from the world as it stands (no allocation; out.robots sized by the caller).
-struct PlantSnapshot;
-void publish_snapshot(const plant::ode::PushPullWorld& world, PlantSnapshot& out) noexcept;
-
 // One robot's wiring between the plant and its generator.
 struct RobotChannel {
   explicit RobotChannel(const control::humanoid::GeneratorModel& model)
@@ -90,6 +86,9 @@ struct PlantSnapshot {
   // whether it was published in the cycle that ran it (sequential) or the next (concurrent).
   std::uint64_t steps{0};
 };
+
+// The metrics' poses from the world as it stands (no allocation; out.robots sized by the caller).
+void publish_snapshot(const plant::ode::PushPullWorld& world, PlantSnapshot& out) noexcept;
 
 // What the tasks share (kept alive by Scenario::shared).
 struct PushPullShared {
@@ -222,8 +221,9 @@ class PushPullMetricsTask final : public rt::Task {
   double max_tilt_rad_{0.0};
   double transported_m_{0.0};
   std::uint64_t cycles_{0};
-  std::uint64_t plant_steps_{0};  // plant steps observed (the average's count)
-  std::uint64_t plant_seen_{0};   // PlantSnapshot::steps at the last observation
+  // PlantSnapshot::steps at the last observation: the plant publishes one step per cycle and
+  // each is observed once, so this is also the count the averages divide by.
+  std::uint64_t plant_seen_{0};
   std::chrono::steady_clock::time_point wall0_{}, wall_last_{};
   rt::LogHistogram control_cycle_;  // every task of the cycle but the plant
   double* control_us_{nullptr};

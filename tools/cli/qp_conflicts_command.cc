@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/qp/conflict.h"
@@ -92,8 +93,8 @@ int run_conflicts(const QpConflictsOptions& o) {
   if (instances.empty()) throw std::runtime_error(o.file + ": the dump holds no instance");
   int infeasible = 0, undetermined = 0, feasible = 0, optimal_skipped = 0;
   double members_total = 0.0;
-  std::map<std::string, int> by_member;  // key: describe(), ordered by index below
-  std::map<int, std::string> member_order;
+  // Per constraint side, in index order (lower side before upper): its name and its count.
+  std::map<int, std::pair<std::string, int>> by_member;
   std::vector<int> group_hits(groups.size(), 0);
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const qp::QpInstance& inst = instances[k];
@@ -116,8 +117,9 @@ int run_conflicts(const QpConflictsOptions& o) {
     std::string line;
     for (const qp::ConstraintSide& c : r.members) {
       const std::string name = qp::describe(c, m_eq, m_in);
-      ++by_member[name];
-      member_order.emplace(2 * c.index + (c.side > 0 ? 1 : 0), name);
+      auto& [member_name, count] = by_member[2 * c.index + (c.side > 0 ? 1 : 0)];
+      member_name = name;
+      ++count;
       line += (line.empty() ? "" : ", ") + name;
     }
     for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -150,8 +152,8 @@ int run_conflicts(const QpConflictsOptions& o) {
     }
   }
   std::printf("  share of the conflicts each constraint takes part in:\n");
-  for (const auto& [order, name] : member_order) {
-    std::printf("    %-18s %5.1f %%\n", name.c_str(), 100.0 * by_member[name] / infeasible);
+  for (const auto& [order, member] : by_member) {
+    std::printf("    %-18s %5.1f %%\n", member.first.c_str(), 100.0 * member.second / infeasible);
   }
   return 0;
 }

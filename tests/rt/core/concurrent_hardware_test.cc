@@ -94,6 +94,9 @@ class PlantTask final : public Task {
     *stepped_on_ = static_cast<double>(input_);
     if (t.cycle < commands.size()) commands[t.cycle] = input_;
     output_ = input_;
+    if (static_cast<std::int64_t>(t.cycle) == hang_at_cycle) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2200));  // past the 2 s timeout
+    }
     if (static_cast<std::int64_t>(t.cycle) == fault_at_cycle_) {
       fault_.set("test fault in the concurrent step");
       return Status::kFault;
@@ -108,11 +111,14 @@ class PlantTask final : public Task {
     cycle_thread_ = std::this_thread::get_id();
     return Status::kOk;
   }
+  void stop(const CycleTime&) noexcept override { ++stops; }
   [[nodiscard]] std::thread::id cycle_thread() const { return cycle_thread_; }
   std::vector<std::int64_t> commands = std::vector<std::int64_t>(2000, -2);
   std::thread::id step_thread;
   std::thread::id prepared_on;
   bool hook_thread_ok{true};
+  std::int64_t hang_at_cycle{-1};
+  int stops{0};
 
  private:
   Channel& channel_;
@@ -132,13 +138,25 @@ ExecutiveConfig config(bool concurrent, double duration_s = 0.05) {
   return c;
 }
 
-TEST(ConcurrentHardware, SequentialPlantStepsOnTheSameCyclesCommand) {
+// A controller and a plant on one channel, run to the end by an executive that is kept (stats).
+struct Pair {
+  explicit Pair(bool concurrent, double duration_s = 0.05)
+      : exec(config(concurrent, duration_s), {&controller, &plant}) {}
+  RunResult run() {
+    RunObserver quiet;
+    return exec.run(quiet);
+  }
   Channel channel;
-  ControllerTask controller(channel);
-  PlantTask plant(channel);
-  Executive exec(config(false), {&controller, &plant});
-  RunObserver quiet;
-  const RunResult r = exec.run(quiet);
+  ControllerTask controller{channel};
+  PlantTask plant{channel};
+  Executive exec;
+};
+
+TEST(ConcurrentHardware, SequentialPlantStepsOnTheSameCyclesCommand) {
+  Pair pair(false);
+  const RunResult r = pair.run();
+  const PlantTask& plant = pair.plant;
+  const ControllerTask& controller = pair.controller;
   ASSERT_EQ(r.state, State::kStopped) << r.fault;
   for (std::int64_t k = 0; k < 50; ++k) {
     const auto i = static_cast<std::size_t>(k);
@@ -150,12 +168,10 @@ TEST(ConcurrentHardware, SequentialPlantStepsOnTheSameCyclesCommand) {
 
 TEST(ConcurrentHardware, ConcurrentPlantStepsOnThePreviousCommandOnAnotherThread) {
   ASSERT_TRUE(allocation_hook_installed());
-  Channel channel;
-  ControllerTask controller(channel);
-  PlantTask plant(channel);
-  Executive exec(config(true), {&controller, &plant});
-  RunObserver quiet;
-  const RunResult r = exec.run(quiet);
+  Pair pair(true);
+  const RunResult r = pair.run();
+  const PlantTask& plant = pair.plant;
+  const ControllerTask& controller = pair.controller;
   ASSERT_EQ(r.state, State::kStopped) << r.fault;
   EXPECT_EQ(r.cycles, 51u);          // 50 running cycles, then the safe stop's one
   EXPECT_EQ(plant.commands[0], -1);  // nothing written before the first cycle
@@ -169,7 +185,7 @@ TEST(ConcurrentHardware, ConcurrentPlantStepsOnThePreviousCommandOnAnotherThread
   EXPECT_EQ(plant.prepared_on, plant.step_thread);  // its per-thread set-up where it steps
   EXPECT_EQ(r.rt_allocations, 0u);
   // Both tasks timed every running cycle; the control time leaves the stand-in out.
-  const CycleStats& stats = exec.stats();
+  const CycleStats& stats = pair.exec.stats();
   EXPECT_EQ(summarize(stats.task_time[0]).count, 50u);
   EXPECT_EQ(summarize(stats.task_time[1]).count, 50u);
   EXPECT_EQ(summarize(stats.control_time).count, 50u);
@@ -220,6 +236,20 @@ TEST(ConcurrentHardware, AFaultBesideTheConcurrentStepEndsInASafeStop) {
       << r.fault;
   EXPECT_EQ(plant.commands[9], 8);    // cycle 9's step ran, on cycle 8's command
   EXPECT_EQ(plant.commands[10], -2);  // and none after it
+}
+
+// A concurrent step that does not end within 2 s is a fault: the run ends in a safe stop, and the
+// task, still stepping on the hardware thread, is left alone (no safe-stop calls on it).
+TEST(ConcurrentHardware, AHungConcurrentStepIsAFaultAndTheTaskIsLeftAlone) {
+  Pair pair(true, 1.0);
+  pair.plant.hang_at_cycle = 3;
+  const RunResult r = pair.run();
+  EXPECT_EQ(r.state, State::kFault);
+  EXPECT_NE(r.fault.find("cycle 3 (t=0.003 s): plant: hardware thread: step not done within 2 s"),
+            std::string::npos)
+      << r.fault;
+  EXPECT_EQ(pair.plant.stops, 0);
+  EXPECT_LT(r.cycles, 20u);
 }
 
 // The flag moves only the stand-ins that say steps_concurrently(): one that does not steps in
