@@ -13,7 +13,10 @@ executive:
   safe_stop_timeout_s: 1
 world:
   settle_s: 0.3
-  friction: {mu_static: 0.8, mu_kinetic: 0.6}
+  # A contact slides (mu_k, friction along the slip only) above 10 mm/s, not the plant's default
+  # 1 mm/s: QuickStep's unconverged contact velocities (a few mm/s at 50 iterations) otherwise
+  # switch standing feet to sliding and they creep inside the cone (plant/ode/README.md).
+  friction: {mu_static: 0.8, mu_kinetic: 0.6, slip_speed_threshold_mps: 0.01}
   stepper: {kind: quick, quick_iterations: 50}
 object: {size_m: [1.8, 0.8, 1.0], mass_kg: 25}
 robots:

@@ -1,8 +1,13 @@
-// moth qp conflicts FILE [--groups NAME=KIND:FIRST-LAST,...] [--list]
+// moth qp conflicts FILE [--groups NAME=KIND:FIRST-LAST,...] [--list] [--widen]
 // For every instance of a dump that is infeasible, an irreducible set of conflicting constraints
-// (control/qp/conflict.h); then how often each constraint (or named group) took part. The row
+// (control/qp/conflict.h); then how often each constraint (or named group) took part. --widen:
+// how far the bounds fall short (control/qp/widening.h), with everything and with each group
+// left out. The row
 // layout of the humanoid generators' dumps is in control/humanoid/README.md ("Feasibility").
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -12,6 +17,7 @@
 #include <vector>
 
 #include "control/qp/conflict.h"
+#include "control/qp/widening.h"
 #include "tools/cli/command_errors.h"
 #include "tools/cli/commands.h"
 
@@ -24,6 +30,7 @@ struct QpConflictsOptions {
   std::string file;
   std::string groups;
   bool list{false};
+  bool widen{false};
 };
 
 // A named range of one constraint kind: eq, row or bound, indices first..last (inclusive).
@@ -79,6 +86,63 @@ bool in_group(const Group& g, const qp::ConstraintSide& c, int m_eq, int m_in) {
     index -= m_eq;
   }
   return g.kind == kind && index >= g.first && index <= g.last;
+}
+
+// The instance's constraints with one group left out (an empty mask: everything).
+qp::ConstraintMask mask_without(const qp::QpInstance& p, const Group* g) {
+  qp::ConstraintMask m;
+  if (g == nullptr) return m;
+  m.eq_kept.assign(static_cast<std::size_t>(p.m_eq()), true);
+  m.row_kept.assign(static_cast<std::size_t>(p.m_in()), true);
+  m.bound_kept.assign(static_cast<std::size_t>(p.n()), true);
+  std::vector<bool>& kind = g->kind == "eq"    ? m.eq_kept
+                            : g->kind == "row" ? m.row_kept
+                                               : m.bound_kept;
+  for (int i = g->first; i <= g->last && i < static_cast<int>(kind.size()); ++i) {
+    kind[static_cast<std::size_t>(i)] = false;
+  }
+  return m;
+}
+
+// p-th percentile (nearest rank) of finite values; "inf" counts as larger than any.
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+}
+
+// Widening of the bounds each not-optimal instance needs, with everything and without each group.
+void print_widening(const std::vector<qp::QpInstance>& instances,
+                    const std::vector<Group>& groups) {
+  std::vector<const Group*> cases = {nullptr};
+  for (const Group& g : groups) cases.push_back(&g);
+  std::printf(
+      "  bound widening that makes an instance feasible (the bounds' units; p10 / p50 / p90 "
+      "/ max over the instances not recorded optimal; inf: no widening helps):\n");
+  for (const Group* g : cases) {
+    std::vector<double> w;
+    int undecided = 0;
+    for (const qp::QpInstance& inst : instances) {
+      if (inst.has_solution && inst.status == qp::QpStatus::kOptimal) continue;
+      const qp::WideningReport r = qp::bound_widening(inst, mask_without(inst, g));
+      if (r.status == qp::QpStatus::kOptimal) {
+        w.push_back(r.widening);
+      } else if (r.status == qp::QpStatus::kInfeasible) {
+        w.push_back(std::numeric_limits<double>::infinity());
+      } else {
+        ++undecided;
+      }
+    }
+    const std::string label = g == nullptr ? "every constraint" : "without " + g->name;
+    if (w.empty()) {
+      std::printf("    %-28s no instance decided\n", label.c_str());
+      continue;
+    }
+    std::printf("    %-28s %10.4g / %10.4g / %10.4g / %10.4g", label.c_str(), percentile(w, 10),
+                percentile(w, 50), percentile(w, 90), percentile(w, 100));
+    if (undecided > 0) std::printf("  (%d undecided)", undecided);
+    std::printf("\n");
+  }
 }
 
 int run_conflicts(const QpConflictsOptions& o) {
@@ -143,6 +207,7 @@ int run_conflicts(const QpConflictsOptions& o) {
                 undetermined);
   }
   if (infeasible == 0) return 0;
+  if (o.widen) print_widening(instances, groups);
   std::printf("  constraints per conflict: mean %.1f\n", members_total / infeasible);
   if (!groups.empty()) {
     std::printf("  share of the conflicts each group takes part in:\n");
@@ -171,6 +236,9 @@ void add_qp_conflicts_command(CLI::App& qp_app) {
                   "Named ranges to tally, NAME=KIND:FIRST-LAST,... (KIND eq, row or bound; "
                   "indices 0-based within the kind)");
   cmd->add_flag("--list", options->list, "Print each instance's conflict");
+  cmd->add_flag("--widen", options->widen,
+                "Also how far the bounds fall short, with every constraint and with each group "
+                "left out");
   cmd->callback(
       [options] { run_reporting_errors("qp conflicts", [&] { return run_conflicts(*options); }); });
 }

@@ -10,3 +10,4 @@ moth_add_test(control_qp_instance_io_test SOURCES instance_io_test.cc LIBS moth_
 moth_add_test(control_qp_kkt_sweep_slow_test SOURCES kkt_sweep_test.cc LIBS moth_control_qp LABELS slow)
 target_compile_definitions(control_qp_kkt_sweep_slow_test PRIVATE QP_SWEEP_SCALE=10)
 moth_add_test(control_qp_conflict_test SOURCES conflict_test.cc LIBS moth_control_qp LABELS unit)
+moth_add_test(control_qp_widening_test SOURCES widening_test.cc LIBS moth_control_qp LABELS unit)

@@ -62,8 +62,10 @@ TEST(PushPullScenario, TwoRobotsRunWithoutAllocatingAndReportTheMetrics) {
 
 // The first second of push-1robot (stepped, deterministic), where the hands load up
 // (control/humanoid/README.md, "Feasibility"): before the feasibility work the QP failed in 380
-// of 1001 cycles, the feet slipped 4.6 cm and Cond reached -0.02 N; now 51 cycles end in the
-// braking fallback, 100 in the relaxed QP, the feet slip 1.1 cm and Cond stays above 24 N.
+// of 1001 cycles, the feet slipped 4.6 cm and Cond reached -0.02 N; after it 51 cycles ended in
+// the braking fallback, 100 in the relaxed QP, the feet slipped 1.1 cm, Cond stayed above 24 N;
+// with the file's 10 mm/s slip threshold (the feet no longer creep inside the cone) 28 and 98
+// cycles, 4.7 mm of slip, Cond above 68 N.
 TEST(PushPullScenario, PushOneRobotFirstSecondRarelyFallsBack) {
   const RunOutcome run = run_file(shipped("push-1robot.yaml"), 1.0);
   humanoid_test::print_metrics("push-1robot", run);
@@ -72,7 +74,7 @@ TEST(PushPullScenario, PushOneRobotFirstSecondRarelyFallsBack) {
   EXPECT_LT(run.metrics.at("qp_failures"), 0.1 * cycles);
   EXPECT_LT(run.metrics.at("qp_failures") + run.metrics.at("qp_relaxed"), 0.2 * cycles);
   EXPECT_GT(run.metrics.at("min_cond_push_N"), 0.0);
-  EXPECT_LT(run.metrics.at("push_foot_slip_m"), 0.02);
+  EXPECT_LT(run.metrics.at("push_foot_slip_m"), 0.01);
 }
 
 TEST(PushPullScenario, SignalsCoverTheThesisFigures) {

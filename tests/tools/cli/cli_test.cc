@@ -236,6 +236,15 @@ TEST(MothQpConflicts, NamesTheConflictingRowsOfARecordedDump) {
   EXPECT_THAT(r.output, HasSubstr("4 recorded optimal (skipped), 2 with a conflict, 0 feasible"));
   EXPECT_THAT(r.output, HasSubstr("share of the conflicts each group takes part in"));
   EXPECT_THAT(r.output, HasSubstr("instance 4: "));
+  // --widen: how far the bounds fall short, with every constraint and with each group left out;
+  // with every bound left out nothing is short.
+  const Result widen =
+      run("qp conflicts " + file + " --groups hand=eq:0-7,joints=bound:0-31 --widen");
+  ASSERT_EQ(widen.exit_code, 0) << widen.output;
+  EXPECT_THAT(widen.output, HasSubstr("bound widening that makes an instance feasible"));
+  EXPECT_THAT(widen.output, HasSubstr("every constraint                  40.98 /      40.98 /"));
+  EXPECT_THAT(widen.output,
+              HasSubstr("without joints                        0 /          0 /          0 /"));
   const Result bad = run("qp conflicts " + file + " --groups hand=rows:0-7");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_THAT(bad.output, HasSubstr("kind \"rows\""));
