@@ -20,6 +20,7 @@ void read_rt_setup(Map& map, rt::RtSetupConfig& rt) {
   rt.lock_memory = map.boolean_or("lock_memory", rt.lock_memory);
   rt.priority = static_cast<int>(map.integer_or("priority", rt.priority, 0, 99));
   rt.cpu = static_cast<int>(map.integer_or("cpu", rt.cpu, -1, 1023));
+  rt.hardware_cpu = static_cast<int>(map.integer_or("hardware_cpu", rt.hardware_cpu, -1, 1023));
   rt.stack_prefault_bytes =
       map.integer_or("stack_prefault_kB", static_cast<long>(rt.stack_prefault_bytes / kKiB), 0,
                      65536) *

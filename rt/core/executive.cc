@@ -8,6 +8,8 @@
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
+#include <string>
+#include <system_error>
 #include <thread>
 
 #include "rt/core/alloc_guard.h"
@@ -132,10 +134,10 @@ constexpr std::int64_t kHardwareSpinNs = 50'000;
 
 void Executive::hardware_thread_main() {
   if (config_.clock == ClockKind::kRealtime) {
-    // Its own CPU (not the cycle thread's), SCHED_FIFO at the same priority; the process-wide
-    // steps are the cycle thread's.
+    // Its own CPU (rt.hardware_cpu, not the cycle thread's), SCHED_FIFO at the same priority;
+    // the process-wide steps are the cycle thread's.
     RtSetupConfig rt = config_.rt;
-    rt.cpu = -1;
+    rt.cpu = config_.rt.hardware_cpu;
     rt.lock_memory = false;
     rt.heap_reserve_bytes = 0;
     hardware_report_ = prepare_this_thread(rt);
@@ -189,25 +191,6 @@ bool Executive::wait_for_hardware() noexcept {
 }
 
 void Executive::cycle_thread_main() {
-  // The hardware thread is started before this thread takes its CPU and priority, so that it
-  // inherits neither.
-  std::thread hardware;
-  if (!concurrent_.empty()) {
-    hardware = std::thread([this] { hardware_thread_main(); });
-    while (!hardware_ready_.load(std::memory_order_acquire)) std::this_thread::yield();
-  }
-  struct JoinHardware {
-    Executive& e;
-    std::thread& t;
-    ~JoinHardware() {
-      if (!t.joinable()) return;
-      // A hung step (a timeout fault) is waited for here: the thread still owns the task.
-      e.hardware_quit_.store(true, std::memory_order_release);
-      e.kick_.fetch_add(1, std::memory_order_release);
-      futex_wake(e.kick_);
-      t.join();
-    }
-  } join_hardware{*this, hardware};
   if (config_.clock == ClockKind::kRealtime) thread_report_ = prepare_this_thread(config_.rt);
   thread_report_.append(hardware_report_);
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
@@ -383,6 +366,32 @@ RunResult Executive::run(RunObserver& observer) {
   auto wall_s = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
+  // The hardware thread is started here, on the caller's thread, before the cycle thread: it
+  // inherits neither the cycle thread's CPU nor its priority, and a failure to start it is an
+  // error of run() before any cycle, not a termination inside the cycle thread.
+  std::thread hardware;
+  if (!concurrent_.empty()) {
+    try {
+      hardware = std::thread([this] { hardware_thread_main(); });
+    } catch (const std::system_error& e) {
+      throw std::runtime_error(std::string("executive: cannot start the hardware thread: ") +
+                               e.what());
+    }
+    while (!hardware_ready_.load(std::memory_order_acquire)) std::this_thread::yield();
+  }
+  struct JoinHardware {
+    Executive& e;
+    std::thread& t;
+    ~JoinHardware() {
+      if (!t.joinable()) return;
+      // Joined after the cycle thread; a hung step (a timeout fault) is waited for here: the
+      // thread still owns the task.
+      e.hardware_quit_.store(true, std::memory_order_release);
+      e.kick_.fetch_add(1, std::memory_order_release);
+      futex_wake(e.kick_);
+      t.join();
+    }
+  } join_hardware{*this, hardware};
   std::thread cycle_thread([this] { cycle_thread_main(); });
   while (!thread_ready_.load(std::memory_order_acquire)) std::this_thread::yield();
   result.rt_setup.append(thread_report_);

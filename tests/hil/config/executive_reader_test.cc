@@ -32,7 +32,8 @@ TEST(ExecutiveReader, AnEmptyMappingKeepsTheStructDefaults) {
 TEST(ExecutiveReader, ReadsEveryKey) {
   Document doc = Document::parse(
       "period_s: 0.0005\nclock: realtime\noverrun_policy: late\nlog_every_n_cycles: 10\n"
-      "safe_stop_timeout_s: 3\nrt: {lock_memory: false, priority: 90, cpu: 2, stack_prefault_kB: "
+      "safe_stop_timeout_s: 3\nrt: {lock_memory: false, priority: 90, cpu: 2, hardware_cpu: 3, "
+      "stack_prefault_kB: "
       "256, "
       "heap_reserve_MB: 8}\n",
       "e.yaml");
@@ -49,6 +50,7 @@ TEST(ExecutiveReader, ReadsEveryKey) {
   EXPECT_FALSE(c.rt.lock_memory);
   EXPECT_EQ(c.rt.priority, 90);
   EXPECT_EQ(c.rt.cpu, 2);
+  EXPECT_EQ(c.rt.hardware_cpu, 3);
   EXPECT_EQ(c.rt.stack_prefault_bytes, 256 * 1024);
   EXPECT_EQ(c.rt.heap_reserve_bytes, 8 * 1024 * 1024);
 }

@@ -6,6 +6,7 @@
 // the next cycle either way. Also: the step runs on another thread, nothing is allocated on
 // either thread, and a fault in the concurrent step ends the run in a safe stop naming the task.
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <atomic>
 #include <chrono>
@@ -87,6 +88,7 @@ class PlantTask final : public Task {
   void prepare_thread() override { prepared_on = std::this_thread::get_id(); }
   Status step(const CycleTime& t) noexcept override {
     if (t.cycle == 0) step_thread = std::this_thread::get_id();
+    if (t.cycle < cpus.size()) cpus[t.cycle] = sched_getcpu();
     if (meet_ != nullptr && t.cycle == 5) {
       meet_->plant_in.store(true, std::memory_order_release);
       meet_->plant_saw_controller = Rendezvous::await(meet_->controller_in);
@@ -114,6 +116,7 @@ class PlantTask final : public Task {
   void stop(const CycleTime&) noexcept override { ++stops; }
   [[nodiscard]] std::thread::id cycle_thread() const { return cycle_thread_; }
   std::vector<std::int64_t> commands = std::vector<std::int64_t>(2000, -2);
+  std::vector<int> cpus = std::vector<int>(2000, -2);  // sched_getcpu() in each step
   std::thread::id step_thread;
   std::thread::id prepared_on;
   bool hook_thread_ok{true};
@@ -254,6 +257,42 @@ TEST(ConcurrentHardware, AHungConcurrentStepIsAFaultAndTheTaskIsLeftAlone) {
 
 // The flag moves only the stand-ins that say steps_concurrently(): one that does not steps in
 // its place on the cycle thread, on the same cycle's command, as without the flag.
+// rt.hardware_cpu pins the hardware thread under the real-time clock (the cycle thread keeps
+// rt.cpu): every concurrent step runs on that CPU, and the set-up report says so.
+TEST(ConcurrentHardware, TheHardwareThreadStepsOnItsCpuUnderTheRealtimeClock) {
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof(allowed), &allowed), 0);
+  int cpu = -1;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &allowed)) cpu = c;  // the last CPU this process may use
+  }
+  ASSERT_GE(cpu, 0);
+  ExecutiveConfig c = config(true, 0.05);
+  c.clock = ClockKind::kRealtime;
+  c.rt.priority = 0;  // SCHED_OTHER: the test needs no privilege
+  c.rt.lock_memory = false;
+  c.rt.heap_reserve_bytes = 0;
+  c.rt.hardware_cpu = cpu;
+  Channel channel;
+  ControllerTask controller{channel};
+  PlantTask plant{channel};
+  Executive exec(c, {&controller, &plant});
+  RunObserver quiet;
+  const RunResult r = exec.run(quiet);
+  ASSERT_EQ(r.state, State::kStopped) << r.fault;
+  ASSERT_GE(r.cycles, 40u);
+  for (std::size_t k = 0; k < 40; ++k) EXPECT_EQ(plant.cpus[k], cpu) << "cycle " << k;
+  bool reported = false;
+  for (const RtStepResult& s : r.rt_setup.steps) {
+    if (s.step == "hardware-thread cpu-affinity") {
+      reported = true;
+      EXPECT_TRUE(s.ok) << s.detail;
+      EXPECT_EQ(s.detail, "cpu " + std::to_string(cpu));
+    }
+  }
+  EXPECT_TRUE(reported);
+}
+
 TEST(ConcurrentHardware, TheFlagMovesOnlyStandInsThatAsked) {
   Channel channel;
   ControllerTask controller(channel);
