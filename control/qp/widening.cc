@@ -23,7 +23,8 @@ WideningReport bound_widening(const QpInstance& p, const ConstraintMask& mask,
     return m.empty() || static_cast<Eigen::Index>(m.size()) == size;
   };
   if (!mask_fits(mask.eq_kept, p.m_eq()) || !mask_fits(mask.row_kept, p.m_in()) ||
-      !mask_fits(mask.bound_kept, n)) {
+      !mask_fits(mask.bound_kept, n) || p.lb.hasNaN() || p.ub.hasNaN() || p.A.cols() != n ||
+      p.A_eq.cols() != n) {
     return report;
   }
   Eigen::Index m_eq = 0, m_in = 0;
@@ -83,8 +84,22 @@ WideningReport bound_widening(const QpInstance& p, const ConstraintMask& mask,
   s.warm_start = WarmStart::kCold;
   s.hessian_unchanged = false;
   s.constraints_unchanged = false;
+  // Feasible as it is (t = 0 admits a point): exactly 0, not the eps term's over-estimate.
+  Eigen::VectorXd lb_t0 = lb, ub_t0 = ub;
+  ub_t0[n] = 0.0;
+  if (solver.solve(QpProblemView(H, g, A_eq, b_eq, A, lb_A, ub_A, lb_t0, ub_t0), s, result) ==
+      QpStatus::kOptimal) {
+    report.status = QpStatus::kOptimal;
+    return report;
+  }
   report.status = solver.solve(QpProblemView(H, g, A_eq, b_eq, A, lb_A, ub_A, lb, ub), s, result);
-  if (report.status == QpStatus::kOptimal) report.widening = std::max(0.0, result.x[n]);
+  if (report.status == QpStatus::kOptimal) {
+    if (std::isfinite(result.x[n])) {
+      report.widening = std::max(0.0, result.x[n]);
+    } else {
+      report.status = QpStatus::kNumericallySingular;
+    }
+  }
   return report;
 }
 

@@ -27,8 +27,9 @@ struct WideningReport {
 };
 
 // Solved as the QP min 1/2 t^2 + eps/2 |x|^2 over (x, t), eps = 1e-9 relative to t's weight (the
-// x term only makes the QP strictly convex), so t is exact to about eps |x|^2. Needs bounds (an
-// instance without them has nothing to widen: kInvalidInput).
+// x term only makes the QP strictly convex), so t over-estimates by at most about eps |x|^2; an
+// instance feasible as it is (tested first, with t fixed at 0) gives exactly 0. kInvalidInput:
+// no bounds (nothing to widen), a mask of the wrong size, NaN bounds, crossed row sides.
 WideningReport bound_widening(const QpInstance& problem, const ConstraintMask& mask = {},
                               const QpSettings& settings = {});
 

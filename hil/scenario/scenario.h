@@ -7,9 +7,9 @@
 //   description: "..."             # optional
 //   duration_s: 60
 //   executive: {period_s: 0.001, clock: stepped|realtime, overrun_policy: skip|late,
-//               log_every_n_cycles: 1, safe_stop_timeout_s: 2,
-//               rt: {lock_memory: true, priority: 80, cpu: -1, stack_prefault_kB: 512,
-//                    heap_reserve_MB: 64}}
+//               log_every_n_cycles: 1, safe_stop_timeout_s: 2, concurrent_hardware: false,
+//               rt: {lock_memory: true, priority: 80, cpu: -1, hardware_cpu: -1,
+//                    stack_prefault_kB: 512, heap_reserve_MB: 64}}
 // (hil/config/executive_reader.h; every executive key is optional, its default is the one of
 // rt::ExecutiveConfig.) Every other top-level key belongs to the kind's builder, which reads
 // the models with hil/config's readers (payload_reader.h, tables_reader.h, ...).

@@ -141,9 +141,20 @@ void Executive::hardware_thread_main() {
     rt.lock_memory = false;
     rt.heap_reserve_bytes = 0;
     hardware_report_ = prepare_this_thread(rt);
-    for (RtStepResult& step : hardware_report_.steps) step.step = "hardware-thread " + step.step;
+    for (RtStepResult& step : hardware_report_.steps) {
+      step.step = "hardware-thread " + step.step;
+      const auto key = step.detail.find("rt.cpu");
+      if (key != std::string::npos) step.detail.replace(key, 6, "rt.hardware_cpu");
+    }
   }
-  for (std::size_t i : concurrent_) tasks_[i]->prepare_thread();
+  try {
+    for (std::size_t i : concurrent_) tasks_[i]->prepare_thread();
+  } catch (const std::exception& e) {
+    // run() reports it before the first cycle; an exception must not leave this thread.
+    hardware_error_ = e.what();
+    hardware_ready_.store(true, std::memory_order_release);
+    return;
+  }
   mark_this_thread_rt(true);
   hardware_ready_.store(true, std::memory_order_release);
   std::uint32_t seen = 0;
@@ -378,6 +389,11 @@ RunResult Executive::run(RunObserver& observer) {
                                e.what());
     }
     while (!hardware_ready_.load(std::memory_order_acquire)) std::this_thread::yield();
+    if (!hardware_error_.empty()) {
+      hardware.join();
+      throw std::runtime_error("executive: the hardware thread's set-up failed: " +
+                               hardware_error_);
+    }
   }
   struct JoinHardware {
     Executive& e;

@@ -159,6 +159,7 @@ class Executive {
   std::atomic<bool> hardware_ready_{false};
   bool hardware_hung_{false};      // cycle thread only: a concurrent step timed out
   RtSetupReport hardware_report_;  // written by the hardware thread before hardware_ready_
+  std::string hardware_error_;     // the same: what its set-up threw (empty: none)
 };
 
 }  // namespace moth::rt

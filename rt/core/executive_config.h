@@ -16,7 +16,7 @@ enum class OverrunPolicy : std::uint8_t {
 
 struct RtSetupConfig {
   bool lock_memory = true;        // mlockall(MCL_CURRENT | MCL_FUTURE)
-  int priority = 80;              // SCHED_FIFO priority of the cycle thread; 0: leave SCHED_OTHER
+  int priority = 80;  // SCHED_FIFO priority of the cycle (and hardware) thread; 0: SCHED_OTHER
   int cpu = -1;                   // CPU to pin the cycle thread to; -1: no affinity
   int hardware_cpu = -1;  // CPU to pin the hardware thread to (concurrent_hardware); -1: none
   std::int64_t stack_prefault_bytes = 512 * 1024;   // touched before start

@@ -88,7 +88,8 @@ bool in_group(const Group& g, const qp::ConstraintSide& c, int m_eq, int m_in) {
   return g.kind == kind && index >= g.first && index <= g.last;
 }
 
-// The instance's constraints with one group left out (an empty mask: everything).
+// The instance's constraints with one group left out (an empty mask: everything); a range past
+// the instance's size is cut to it, as in the tallies.
 qp::ConstraintMask mask_without(const qp::QpInstance& p, const Group* g) {
   qp::ConstraintMask m;
   if (g == nullptr) return m;
@@ -104,8 +105,9 @@ qp::ConstraintMask mask_without(const qp::QpInstance& p, const Group* g) {
   return m;
 }
 
-// p-th percentile (nearest rank) of finite values; "inf" counts as larger than any.
+// p-th percentile (nearest rank); inf counts as larger than any value. Needs a value.
 double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
   const auto k = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
   return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];

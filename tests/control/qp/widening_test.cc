@@ -45,12 +45,11 @@ TEST(QpWidening, MasksLeaveConstraintsOut) {
   ASSERT_EQ(without_eq.status, QpStatus::kOptimal);
   EXPECT_NEAR(without_eq.widening, 1.0, 1e-6);  // only the row's conflict is left
   no_eq.row_kept = {false};
-  EXPECT_NEAR(bound_widening(short_by_four(true), no_eq).widening, 0.0, 1e-6);
+  EXPECT_EQ(bound_widening(short_by_four(true), no_eq).widening, 0.0);
   // x0's bounds left out: x0 = 9 takes the equality, x1 = 1 fits.
   ConstraintMask free_x0;
   free_x0.bound_kept = {false, true, true};
-  // (t is exact to eps |x|^2: x0 = 9 costs 8e-9 here.)
-  EXPECT_NEAR(bound_widening(short_by_four(false), free_x0).widening, 0.0, 1e-6);
+  EXPECT_EQ(bound_widening(short_by_four(false), free_x0).widening, 0.0);  // feasible: exactly 0
 }
 
 TEST(QpWidening, ReportsWhatNoWideningCanHelp) {
@@ -93,13 +92,13 @@ TEST_P(ScenarioWidening, MatchesTheRecordedStatusAndIsTight) {
     const WideningReport r = bound_widening(p);
     ASSERT_EQ(r.status, QpStatus::kOptimal) << "instance " << k;
     if (p.status == QpStatus::kOptimal) {
-      EXPECT_LT(r.widening, 1e-6) << "instance " << k;
+      EXPECT_EQ(r.widening, 0.0) << "instance " << k;
       continue;
     }
     ++infeasible;
     EXPECT_GT(r.widening, 1e-6) << "instance " << k;
     EXPECT_TRUE(feasible_widened(p, r.widening * (1 + 1e-6) + 1e-6)) << "instance " << k;
-    EXPECT_FALSE(feasible_widened(p, r.widening * 0.99)) << "instance " << k;
+    EXPECT_FALSE(feasible_widened(p, r.widening * 0.999)) << "instance " << k;
   }
   EXPECT_GT(infeasible, 0);
 }

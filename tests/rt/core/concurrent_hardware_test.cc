@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -85,7 +86,10 @@ class PlantTask final : public Task {
     input_ = channel_.command;
     hook_thread_ok = hook_thread_ok && std::this_thread::get_id() == cycle_thread_;
   }
-  void prepare_thread() override { prepared_on = std::this_thread::get_id(); }
+  void prepare_thread() override {
+    prepared_on = std::this_thread::get_id();
+    if (throw_in_prepare) throw std::runtime_error("test: no ODE thread data");
+  }
   Status step(const CycleTime& t) noexcept override {
     if (t.cycle == 0) step_thread = std::this_thread::get_id();
     if (t.cycle < cpus.size()) cpus[t.cycle] = sched_getcpu();
@@ -121,6 +125,7 @@ class PlantTask final : public Task {
   std::thread::id prepared_on;
   bool hook_thread_ok{true};
   std::int64_t hang_at_cycle{-1};
+  bool throw_in_prepare{false};
   int stops{0};
 
  private:
@@ -255,8 +260,6 @@ TEST(ConcurrentHardware, AHungConcurrentStepIsAFaultAndTheTaskIsLeftAlone) {
   EXPECT_LT(r.cycles, 20u);
 }
 
-// The flag moves only the stand-ins that say steps_concurrently(): one that does not steps in
-// its place on the cycle thread, on the same cycle's command, as without the flag.
 // rt.hardware_cpu pins the hardware thread under the real-time clock (the cycle thread keeps
 // rt.cpu): every concurrent step runs on that CPU, and the set-up report says so.
 TEST(ConcurrentHardware, TheHardwareThreadStepsOnItsCpuUnderTheRealtimeClock) {
@@ -273,6 +276,7 @@ TEST(ConcurrentHardware, TheHardwareThreadStepsOnItsCpuUnderTheRealtimeClock) {
   c.rt.lock_memory = false;
   c.rt.heap_reserve_bytes = 0;
   c.rt.hardware_cpu = cpu;
+  c.overrun_policy = OverrunPolicy::kLate;  // a late cycle (TSan, a loaded machine) skips no slot
   Channel channel;
   ControllerTask controller{channel};
   PlantTask plant{channel};
@@ -293,6 +297,25 @@ TEST(ConcurrentHardware, TheHardwareThreadStepsOnItsCpuUnderTheRealtimeClock) {
   EXPECT_TRUE(reported);
 }
 
+// What a concurrent task's prepare_thread() throws on the hardware thread is an error of run(),
+// before the first cycle, naming what went wrong (not a termination of the process).
+TEST(ConcurrentHardware, ASetUpFailureOnTheHardwareThreadIsAnErrorOfRun) {
+  Pair pair(true);
+  pair.plant.throw_in_prepare = true;
+  try {
+    (void)pair.run();
+    FAIL() << "run() returned";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "executive: the hardware thread's set-up failed: test: no ODE thread data"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(pair.plant.commands[0], -2);  // never stepped
+}
+
+// The flag moves only the stand-ins that say steps_concurrently(): one that does not steps in
+// its place on the cycle thread, on the same cycle's command, as without the flag.
 TEST(ConcurrentHardware, TheFlagMovesOnlyStandInsThatAsked) {
   Channel channel;
   ControllerTask controller(channel);
