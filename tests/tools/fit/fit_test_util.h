@@ -1,5 +1,7 @@
 #pragma once
 // A short fit for the tests: hils1 cut to 3 s (the push from 1 s), the grip stiffness free.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,10 +12,14 @@ namespace moth::tools::fit::test {
 
 inline const std::string kConfig = std::string(MOTH_SOURCE_DIR) + "/config";
 
-inline std::string temp_dir() { return moth::test::temp_folder("moth-fit-test"); }
+// One folder per test process: ctest runs the fit tests in parallel, and two of them writing
+// the same fit-hils1.yaml read each other's half-written file.
+inline std::string folder() { return "moth-fit-test-" + std::to_string(::getpid()); }
+
+inline std::string temp_dir() { return moth::test::temp_folder(folder()); }
 
 inline std::string write_file(const std::string& name, const std::string& text) {
-  return moth::test::write_temp_file("moth-fit-test", name, text);
+  return moth::test::write_temp_file(folder(), name, text);
 }
 
 inline void replace_all(std::string& s, const std::string& from, const std::string& to) {
