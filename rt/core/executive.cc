@@ -409,6 +409,27 @@ RunResult Executive::run(RunObserver& observer) {
     }
   } join_hardware{*this, hardware};
   std::thread cycle_thread([this] { cycle_thread_main(); });
+  // An exception on this thread from here on (a row sink's, the observer's) must not destroy the
+  // running cycle thread: that is std::terminate, the rig left without its safe stop. Unwinding,
+  // the cycle thread is asked for the safe stop and joined; then the exception goes on. Stepped,
+  // the cycle thread waits for room in every ring, so this thread's rings are kept empty
+  // meanwhile: their rows are dropped (the sink that threw is not called again).
+  struct StopCycleThread {
+    Executive& e;
+    std::thread& t;
+    ~StopCycleThread() {
+      if (!t.joinable()) return;
+      bool stop_sent = false;
+      while (!e.thread_done_.load(std::memory_order_acquire)) {
+        if (!stop_sent) stop_sent = e.requests_.try_push(Request::kStop);
+        std::size_t dropped = 0;
+        for (auto& entry : e.sinks_) dropped += entry.first->drain([](const RowView&) {});
+        if (dropped == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+      t.join();
+      e.rows_.close();
+    }
+  } stop_cycle_thread{*this, cycle_thread};
   while (!thread_ready_.load(std::memory_order_acquire)) std::this_thread::yield();
   result.rt_setup.append(thread_report_);
 

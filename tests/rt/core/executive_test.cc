@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "rt/core/alloc_guard.h"
@@ -255,6 +256,64 @@ TEST(Executive, StopRequestLongAfterTheStartStillGetsTheWholeSafeStop) {
   EXPECT_EQ(r.state, State::kStopped) << r.fault;
   EXPECT_EQ(task.stopping_steps_, 3);
   EXPECT_GE(task.steps_, 5000u);
+}
+
+// A row consumer that fails (a full disk, a dead peer) throws on the caller's thread while the
+// cycle thread runs. run() passes the exception on, after the safe stop: the cycle thread is
+// stopped and joined first (destroying it running would be std::terminate, the rig without its
+// stop).
+class FailingSink final : public RowSink {
+ public:
+  explicit FailingSink(std::size_t after) : after_(after) {}
+  void on_row(const RowView&) override {
+    if (++seen_ == after_) throw std::runtime_error("sink: the disk is full");
+  }
+
+ private:
+  std::size_t after_;
+  std::size_t seen_ = 0;
+};
+
+TEST(Executive, AConsumerThatThrowsEndsTheRunInASafeStopAndTheErrorReachesTheCaller) {
+  CountingTask task;
+  Executive exec(stepped(1e6), {&task});
+  FailingSink sink(100);
+  exec.configure();
+  exec.add_row_sink("failing", sink);
+  RunObserver quiet;
+  try {
+    (void)exec.run(quiet);
+    FAIL() << "run() returned";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "sink: the disk is full");
+  }
+  EXPECT_EQ(exec.state(), State::kStopped);
+  EXPECT_EQ(task.stopping_steps_, 3);  // the whole safe stop ran
+  EXPECT_EQ(task.stops_, 1);
+  EXPECT_GE(task.steps_, 99u);
+}
+
+class ThrowingObserver final : public RunObserver {
+ public:
+  bool stop_requested() override {
+    if (++polls_ == 50) throw std::runtime_error("observer: lost its terminal");
+    return false;
+  }
+
+ private:
+  int polls_ = 0;
+};
+
+TEST(Executive, AnObserverThatThrowsEndsTheRunInASafeStopToo) {
+  CountingTask task;
+  Executive exec(stepped(1e6), {&task});
+  RowCollector rows;  // a consumer on the caller's thread, which the stepped cycle waits for
+  rows.attach(exec);
+  ThrowingObserver observer;
+  EXPECT_THROW((void)exec.run(observer), std::runtime_error);
+  EXPECT_EQ(exec.state(), State::kStopped);
+  EXPECT_EQ(task.stopping_steps_, 3);
+  EXPECT_EQ(task.stops_, 1);
 }
 
 TEST(Executive, SteppedRunsAreDeterministic) {
