@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "control/humanoid/friction.h"
 #include "control/humanoid/generator_detail.h"
 #include "control/humanoid/joint_limits.h"
+#include "control/humanoid/sole_support.h"
 
 namespace moth::control::humanoid {
 namespace {
@@ -39,7 +41,13 @@ GeneratorOut::GeneratorOut(const GeneratorModel& model)
     : phi_ddot(Eigen::VectorXd::Zero(model.n)),
       phi_ref(Eigen::VectorXd::Zero(model.n)),
       phi_dot_ref(Eigen::VectorXd::Zero(model.n)),
-      tau_n(Eigen::VectorXd::Zero(model.n)) {}
+      tau_n(Eigen::VectorXd::Zero(model.n)) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t f = 0; f < 2; ++f) {
+    cop_sole_m[f].setConstant(nan);
+    cop_edge_margin_m[f] = nan;
+  }
+}
 
 GeneratorData::GeneratorData(const GeneratorModel& model)
     : rbd(model.robot),
@@ -53,6 +61,8 @@ GeneratorData::GeneratorData(const GeneratorModel& model)
       phi_dot_ref(Eigen::VectorXd::Zero(model.n)),
       qd_filtered(Eigen::VectorXd::Zero(model.n)),
       phi_window(Eigen::VectorXd::Zero(model.n)),
+      tau_lo_Nm(model.tau_min_Nm),
+      tau_hi_Nm(model.tau_max_Nm),
       posture(Eigen::VectorXd::Zero(model.n)) {
   const int n = model.n;
   for (int h = 0; h < 2; ++h) {
@@ -150,6 +160,13 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
   // acts (the measured one when it acts at the next step).
   data.phi_window = phi;
   if (terms_ok && cfg.command_latency_s > 0.0) data.phi_window += cfg.command_latency_s * data.qd;
+  if (terms_ok) {
+    ankle_torque_window(model, data.rbd, in.foot_wrench_sole, data.qd, data.tau_lo_Nm,
+                        data.tau_hi_Nm);
+  } else {
+    data.tau_lo_Nm = model.tau_min_Nm;
+    data.tau_hi_Nm = model.tau_max_Nm;
+  }
   if (!terms_ok) {
     out.status = qp::QpStatus::kInvalidInput;
   } else if (is_qp(model)) {
@@ -195,7 +212,8 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
     }
   }
 
-  integrate_reference(model, data.phi_window, out.phi_ddot, data.phi_ref, data.phi_dot_ref);
+  integrate_reference(model, data.phi_window, out.phi_ddot, data.tau_lo_Nm, data.tau_hi_Nm,
+                      data.phi_ref, data.phi_dot_ref);
   out.phi_ref = data.phi_ref;
   out.phi_dot_ref = data.phi_dot_ref;
 
@@ -221,6 +239,8 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
   for (int f = 0; f < 2; ++f) {
     out.cond_measured_N[u(f)] =
         non_slip_margin_N(cfg.friction_mu, in.foot_wrench_sole[u(f)].head<3>());
+    centre_of_pressure(cfg, f, in.foot_wrench_sole[u(f)], out.cop_sole_m[u(f)],
+                       out.cop_edge_margin_m[u(f)]);
   }
   ++data.cycle;
 }

@@ -41,6 +41,10 @@ struct GeneratorOut {
   std::array<Vector3, 2> foot_force_estimate_N{};  // ground on robot, world axes (eq. 4.11)
   std::array<double, 2> cond_estimated_N{};        // eq. 4.18 on the estimate
   std::array<double, 2> cond_measured_N{};         // eq. 4.18 on the measured foot force
+  // Measured centre of pressure (sole frame, x y) and its distance to the sole's nearest edge;
+  // NaN when the foot is unloaded or its rectangle unknown (sole_support.h).
+  std::array<Eigen::Vector2d, 2> cop_sole_m{};
+  std::array<double, 2> cop_edge_margin_m{};
   std::array<Vector6, 2> hand_acc_W{};             // J_FtH phi_ddot + J_FtH_dot phi_dot
   std::array<Vector6, 2> hand_acc_desired_W{};     // p_ddot_d (eq. 4.4)
   std::array<rbd::Transform, 2> hand_ref_W{};      // p_r used this cycle
@@ -110,6 +114,7 @@ struct GeneratorData {
   Eigen::VectorXd phi_ref, phi_dot_ref;
   Eigen::VectorXd qd_filtered;                  // velocity_filter_hz's state
   Eigen::VectorXd phi_window;                   // phi + command_latency * phi_dot (eq. 4.14's)
+  Eigen::VectorXd tau_lo_Nm, tau_hi_Nm;         // eq. 4.14's torque window (sole_support.h)
   std::array<Vector3, 2> foot_bias_filtered{};  // foot_bias_filter_hz's state (Jdot* phi_dot)
   std::uint64_t fallback_count{0};
   std::uint64_t relaxed_count{0};

@@ -17,6 +17,20 @@ void require_positive(double value, const char* key) {
           std::string(key) + " must be a positive number, got " + std::to_string(value));
 }
 
+// The two movable joints nearest the sole, walking from its body toward the base.
+std::array<int, 2> ankle_joints(const rbd::Model& robot, int sole_frame) {
+  std::array<int, 2> out{-1, -1};
+  std::size_t found = 0;
+  for (int b = robot.frames[static_cast<std::size_t>(sole_frame)].body; b > 0 && found < 2;
+       b = robot.parent[static_cast<std::size_t>(b)]) {
+    const rbd::JointType type = robot.joint_type[static_cast<std::size_t>(b)];
+    if (type == rbd::JointType::kRevolute || type == rbd::JointType::kContinuous) {
+      out[found++] = b - 1;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 const char* generator_kind_name(GeneratorKind kind) {
@@ -99,6 +113,27 @@ GeneratorModel make_generator_model(rbd::Model robot, const GeneratorConfig& con
     m.velocity_max[j] = lim.velocity;
   }
   m.inv_tau_max = m.tau_max_Nm.cwiseInverse();
+  m.tau_min_Nm = -m.tau_max_Nm;
+  require(std::isfinite(config.cop_min_normal_force_N) && config.cop_min_normal_force_N >= 0.0,
+          "cop_min_normal_force_N must be >= 0");
+  require(!config.ankle_cop_window || config.sole_support_set,
+          "ankle_cop_window needs the soles' support rectangles (sole_support)");
+  require(std::isfinite(config.cop_margin_m) && config.cop_margin_m >= 0.0,
+          "cop_margin_m must be >= 0");
+  if (config.sole_support_set) {
+    const double margin = config.ankle_cop_window ? config.cop_margin_m : 0.0;
+    for (int f = 0; f < 2; ++f) {
+      const SoleRectangle& r = config.sole_support[static_cast<std::size_t>(f)];
+      require(r.x_max_m - r.x_min_m > 2.0 * margin && r.y_max_m - r.y_min_m > 2.0 * margin,
+              "sole '" + config.sole_frames[static_cast<std::size_t>(f)] +
+                  "': its support rectangle is empty or not wider than twice cop_margin_m");
+    }
+  }
+  if (config.ankle_cop_window) {
+    for (int f = 0; f < 2; ++f) {
+      m.ankle_joint[static_cast<std::size_t>(f)] = ankle_joints(robot, m.sole_frame[f]);
+    }
+  }
   if (config.servo_gain_Nm_per_rad.size() == 0) {
     m.servo_gain = m.tau_max_Nm / 0.05;
   } else {
@@ -107,6 +142,18 @@ GeneratorModel make_generator_model(rbd::Model robot, const GeneratorConfig& con
                 " entries, the robot has " + std::to_string(n) + " joints");
     for (int j = 0; j < n; ++j) require_positive(config.servo_gain_Nm_per_rad[j], "servo gain");
     m.servo_gain = config.servo_gain_Nm_per_rad;
+  }
+  if (config.servo_damping_Nms_per_rad.size() == 0) {
+    m.servo_damping = Eigen::VectorXd::Zero(n);
+  } else {
+    require(config.servo_damping_Nms_per_rad.size() == n,
+            "servo_damping_Nms_per_rad has " +
+                std::to_string(config.servo_damping_Nms_per_rad.size()) +
+                " entries, the robot has " + std::to_string(n) + " joints");
+    require(config.servo_damping_Nms_per_rad.allFinite() &&
+                config.servo_damping_Nms_per_rad.minCoeff() >= 0.0,
+            "servo_damping_Nms_per_rad must be finite and >= 0");
+    m.servo_damping = config.servo_damping_Nms_per_rad;
   }
 
   const int hand_eq = 8;  // B_c: 4 rows per hand

@@ -39,6 +39,11 @@ struct DumpSchedule {
   int capacity{0};      // slots reserved at configure time; 0: no recording
 };
 
+// A sole's support polygon as a rectangle in the sole frame [m] (x forward, y left).
+struct SoleRectangle {
+  double x_min_m{0.0}, x_max_m{0.0}, y_min_m{0.0}, y_max_m{0.0};
+};
+
 struct GeneratorConfig {
   GeneratorKind kind{GeneratorKind::kQp};
   double dt_s{1e-3};
@@ -114,8 +119,23 @@ struct GeneratorConfig {
   // First-order low-pass (cut-off [Hz]) on the velocity part M_vir Jdot* phi_dot of the foot
   // force estimate (eq. 4.11-4.12); 0: unfiltered.
   double foot_bias_filter_hz{0.0};
+  // Soles (moth's addition, README.md "Soles: centre of pressure and the ankles' window"):
+  // each sole's support rectangle in its sole frame, for the measured centre of pressure
+  // (GeneratorOut) and, with ankle_cop_window, a torque window on the two joints nearest each
+  // sole (the ankle), narrowed every cycle from the measured foot wrench to the torques that
+  // keep the centre of pressure at least cop_margin_m inside the rectangle.
+  bool sole_support_set{false};
+  std::array<SoleRectangle, 2> sole_support{};  // right, left (as sole_frames)
+  bool ankle_cop_window{false};
+  double cop_margin_m{0.02};
+  // Below this normal force a foot counts as unloaded (no centre of pressure), and the window
+  // assumes at least it (a lifted foot still holds its ankle) [N].
+  double cop_min_normal_force_N{20.0};
   // Joint servo gains P of eq. 4.13 [N m/rad], one per joint; empty: tau_max / 0.05 rad.
   Eigen::VectorXd servo_gain_Nm_per_rad;
+  // The servo's damping D (tau = P (phi_ref - phi) - D phi_dot) [N m s/rad], one per joint;
+  // empty: none. Only the ankles' balance window reads it (the torque it must leave room for).
+  Eigen::VectorXd servo_damping_Nms_per_rad;
   // How much later than the measurement the reference acts beyond the next step: 0 when the
   // plant steps on phi_ref in the cycle it was written, one period when it steps concurrently
   // (hil/humanoid/README.md; GeneratorTask sets it at configure from the executive's mode).
@@ -152,8 +172,12 @@ struct GeneratorModel {
   int other{kLeft};
 
   Eigen::VectorXd tau_max_Nm;                                // effort limits (n)
+  Eigen::VectorXd tau_min_Nm;                                // -tau_max_Nm
+  // The (up to) two movable joints nearest each sole, sole side first; -1: none.
+  std::array<std::array<int, 2>, 2> ankle_joint{{{-1, -1}, {-1, -1}}};
   Eigen::VectorXd inv_tau_max;                               // N of eq. 4.2 (diagonal)
   Eigen::VectorXd servo_gain;                                // P (n)
+  Eigen::VectorXd servo_damping;                             // D (n), zero if not given
   Eigen::VectorXd position_min, position_max, velocity_max;  // structural limits (n)
 
   // QP dimensions (0 for kPd).

@@ -32,11 +32,19 @@ void joint_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi, Con
 void reference_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi,
                                    ConstVecRef phi_ref, ConstVecRef phi_dot_ref, VecRef lb,
                                    VecRef ub);
+// The same with a torque window [tau_lo, tau_hi] per joint in place of +-tau_max (sole_support.h).
+void reference_acceleration_bounds(const GeneratorModel& model, ConstVecRef phi,
+                                   ConstVecRef phi_ref, ConstVecRef phi_dot_ref,
+                                   ConstVecRef tau_lo_Nm, ConstVecRef tau_hi_Nm, VecRef lb,
+                                   VecRef ub);
 
 // Integrates phi_ddot twice into the servo reference (semi-implicit Euler) and clamps the
 // reference into the window of eq. 4.14-4.15; a clamped joint's reference velocity becomes the
 // clamped step over dt (no wind-up). phi is the measured position.
 void integrate_reference(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_ddot,
                          VecRef phi_ref, VecRef phi_dot_ref);
+void integrate_reference(const GeneratorModel& model, ConstVecRef phi, ConstVecRef phi_ddot,
+                         ConstVecRef tau_lo_Nm, ConstVecRef tau_hi_Nm, VecRef phi_ref,
+                         VecRef phi_dot_ref);
 
 }  // namespace moth::control::humanoid

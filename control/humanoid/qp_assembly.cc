@@ -27,9 +27,10 @@ constexpr int kBo[2] = {0, 2};        // B_O: x and z
 void joint_bounds(const GeneratorModel& model, const GeneratorData& data, ConstVecRef phi,
                   VecRef lb, VecRef ub) {
   if (model.config.limit_state == LimitState::kReference) {
-    reference_acceleration_bounds(model, phi, data.phi_ref, data.phi_dot_ref, lb, ub);
+    reference_acceleration_bounds(model, phi, data.phi_ref, data.phi_dot_ref, data.tau_lo_Nm,
+                                  data.tau_hi_Nm, lb, ub);
   } else {
-    joint_acceleration_bounds(model, phi, data.qd, lb, ub);
+    reference_acceleration_bounds(model, phi, phi, data.qd, data.tau_lo_Nm, data.tau_hi_Nm, lb, ub);
   }
 }
 

@@ -9,6 +9,7 @@
 #include "control/rbd/kinematics.h"
 #include "control/rbd/urdf_loader.h"
 #include "hil/config/vector_values.h"
+#include "hil/humanoid/sole_rectangle.h"
 #include "plant/ode/joint_servo.h"
 #include "plant/ode/standing_pose.h"
 
@@ -139,6 +140,11 @@ void read_generator(Map& g, PushPullRobotConfig& robot, double period_s) {
       g.choice_or("joint_velocity", "measured", {"measured", "reference"}) == "reference";
   c.support_foot =
       g.choice_or("support_foot", "right", {"right", "left"}) == "right" ? hum::kRight : hum::kLeft;
+  // The ankles' torque window (control/humanoid/sole_support.h): on when a margin is given.
+  c.ankle_cop_window = g.has("ankle_cop_margin_m");
+  c.cop_margin_m = g.number_or("ankle_cop_margin_m", c.cop_margin_m, Range::closed(0.0, 0.1));
+  c.cop_min_normal_force_N =
+      g.number_or("cop_min_normal_force_N", c.cop_min_normal_force_N, Range::non_negative());
 }
 
 Eigen::Vector3d hand_in_world(const control::rbd::Model& model, const ode::RobotPlacementModel& r,
@@ -197,6 +203,21 @@ void read_robot(Map& r, const config::Document& doc, double period_s, PushPullSc
   try {
     const ode::JointServo servo = ode::make_joint_servo(model, placement.servo);
     robot.generator.servo_gain_Nm_per_rad = servo.gain_Nm_per_rad;
+    robot.generator.servo_damping_Nms_per_rad = servo.damping_Nms_per_rad;
+    // The soles' rectangles from the robot file: the centre-of-pressure metrics need them,
+    // the ankles' window cannot do without them.
+    try {
+      for (std::size_t f = 0; f < 2; ++f) {
+        robot.generator.sole_support[f] =
+            sole_rectangle(model, placement.urdf_path, robot.generator.sole_frames[f]);
+      }
+      robot.generator.sole_support_set = true;
+    } catch (const std::exception& e) {
+      if (robot.generator.ankle_cop_window) {
+        r.where("generator").error(std::string("ankle_cop_margin_m: ") + e.what());
+        return;
+      }
+    }
     const double half = 0.5 * out.world.object.size_m.x();
     const double reach = hand_in_world(model, placement, "r_hand").x();
     placement.base_x_m = side == "minus_x" ? -half - reach : half - reach;

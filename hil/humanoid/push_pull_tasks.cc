@@ -15,6 +15,9 @@ namespace hum = control::humanoid;
 namespace ode = plant::ode;
 
 constexpr const char* kAxes[3] = {"x", "y", "z"};
+// A centre of pressure this close to its sole's edge counts as "at the edge": the foot is
+// rolling over it (ODE's contacts sit at the box's corners, so a tipping foot reads 0).
+constexpr double kSoleEdgeBand_m = 0.005;
 
 void merge(rt::HistogramSnapshot& into, const rt::LogHistogram& from) {
   rt::HistogramSnapshot s;
@@ -85,6 +88,10 @@ void GeneratorTask::configure(rt::TaskSetup& setup) {
       foot_estimate_[static_cast<std::size_t>(3 * f + a)] =
           setup.signals.add(p + "f_est_" + feet[f] + "_" + kAxes[a] + "_N");
     }
+    const std::size_t c = static_cast<std::size_t>(3 * f);
+    cop_[c] = setup.signals.add(p + "cop_" + feet[f] + "_x_m");
+    cop_[c + 1] = setup.signals.add(p + "cop_" + feet[f] + "_y_m");
+    cop_[c + 2] = setup.signals.add(p + "cop_edge_margin_" + feet[f] + "_m");
   }
   status_ = setup.signals.add(p + "qp_status");
   iterations_ = setup.signals.add(p + "qp_iterations");
@@ -139,6 +146,9 @@ rt::Status GeneratorTask::step(const rt::CycleTime& /*time*/) noexcept {
     *cond_estimated_[f] = ch.out.cond_estimated_N[f];
     for (int a = 0; a < 3; ++a)
       *foot_estimate_[3 * f + static_cast<std::size_t>(a)] = ch.out.foot_force_estimate_N[f](a);
+    *cop_[3 * f] = ch.out.cop_sole_m[f].x();
+    *cop_[3 * f + 1] = ch.out.cop_sole_m[f].y();
+    *cop_[3 * f + 2] = ch.out.cop_edge_margin_m[f];
   }
   *status_ = static_cast<double>(ch.out.status);
   *iterations_ = ch.out.iterations;
@@ -385,10 +395,17 @@ rt::Status PushPullMetricsTask::step(const rt::CycleTime& /*time*/) noexcept {
     const RobotChannel& ch = *shared_.channels[r];
     PerRobot& m = robots_[r];
     control_ns += ch.timer.last_ns();
+    bool at_edge = false;
     for (std::size_t f = 0; f < 2; ++f) {
       m.min_cond_N = std::min(m.min_cond_N, ch.out.cond_measured_N[f]);
       m.min_cond_estimated_N = std::min(m.min_cond_estimated_N, ch.out.cond_estimated_N[f]);
+      const double margin = ch.out.cop_edge_margin_m[f];
+      if (std::isnan(margin)) continue;  // unloaded, or no rectangle
+      m.cop_known = true;
+      m.min_cop_margin_m = std::min(m.min_cop_margin_m, margin);
+      at_edge = at_edge || margin < kSoleEdgeBand_m;
     }
+    if (at_edge) ++m.edge_cycles;
   }
   observe_plant();
   ++cycles_;
@@ -433,6 +450,10 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
                 plant_seen_ > 0 ? m.sum_norm_torque / static_cast<double>(plant_seen_) : 0.0);
     metrics.set("max_abs_norm_torque_" + role, m.max_norm_torque);
     metrics.set("hand_travel_" + role + "_m", m.hand_travel_m);
+    if (m.cop_known) {
+      metrics.set("min_cop_edge_margin_" + role + "_m", m.min_cop_margin_m);
+      metrics.set("sole_edge_time_" + role + "_s", static_cast<double>(m.edge_cycles) * period_s_);
+    }
     max_norm = std::max(max_norm, m.max_norm_torque);
   }
   metrics.set("max_abs_norm_torque", max_norm);

@@ -145,6 +145,7 @@ class GeneratorTask final : public rt::Task {
   std::vector<double*> tau_n_;
   std::array<double*, 2> cond_measured_{}, cond_estimated_{};
   std::array<double*, 6> foot_estimate_{};
+  std::array<double*, 6> cop_{};  // per foot: centre of pressure x, y, edge margin
   double* status_{nullptr};
   double* iterations_{nullptr};
   double* step_us_{nullptr};
@@ -212,6 +213,9 @@ class PushPullMetricsTask final : public rt::Task {
     double sum_norm_torque{0.0};
     double max_norm_torque{0.0};
     double hand_travel_m{0.0};
+    double min_cop_margin_m{1e300};  // over the cycles and the loaded feet
+    std::uint64_t edge_cycles{0};    // cycles with a loaded foot's CoP at its sole's edge
+    bool cop_known{false};
   };
   PushPullShared& shared_;
   double period_s_{0.001};

@@ -9,3 +9,5 @@ moth_add_test(control_humanoid_dump_test SOURCES dump_test.cc
               LIBS moth_control_humanoid LABELS unit)
 moth_add_test(control_humanoid_feasibility_test SOURCES feasibility_test.cc
               LIBS moth_control_humanoid LABELS unit)
+moth_add_test(control_humanoid_sole_support_test SOURCES sole_support_test.cc
+              LIBS moth_control_humanoid LABELS unit)

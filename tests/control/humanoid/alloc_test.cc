@@ -1,5 +1,5 @@
 // step() allocates nothing once GeneratorData is sized, for every generator kind, with QP
-// recording on (the recorder copies into preallocated slots).
+// recording on (the recorder copies into preallocated slots) and the ankles' window.
 #include <gtest/gtest.h>
 
 #include "humanoid_test_util.h"
@@ -15,6 +15,11 @@ TEST_P(HumanoidAllocation, StepDoesNotAllocate) {
   GeneratorConfig config = config_of(GetParam());
   config.dump = DumpSchedule{3, 4, 8};
   config.hand_ref_from_command = true;
+  // The soles' centre of pressure and the ankles' window run every cycle too.
+  config.sole_support_set = true;
+  config.sole_support = {SoleRectangle{-0.1, 0.13, -0.08, 0.05},
+                         SoleRectangle{-0.1, 0.13, -0.05, 0.08}};
+  config.ankle_cop_window = true;
   const GeneratorModel model = make_model("hrp2a", config);
   GeneratorData data(model);
   GeneratorIn in(model);

@@ -71,6 +71,26 @@ TEST_P(JointLimits, ReferenceStaysInTorqueWindow) {
   }
 }
 
+// A narrower torque window (the ankles', sole_support.h) is the window eq. 4.14 enforces: pushed
+// either way, the reference stops where P (phi_ref - phi) meets it, and eq. 4.16's bounds
+// then leave no room past it.
+TEST_P(JointLimits, NarrowedTorqueWindowIsEnforced) {
+  const GeneratorModel m = make_model(GetParam(), config_of(GeneratorKind::kQp));
+  const Eigen::VectorXd phi = 0.5 * (m.position_min + m.position_max);
+  const Eigen::VectorXd lo = -0.1 * m.tau_max_Nm, hi = 0.3 * m.tau_max_Nm;
+  for (const double sign : {1.0, -1.0}) {
+    Eigen::VectorXd ref = phi, ref_dot = Eigen::VectorXd::Zero(m.n), lb(m.n), ub(m.n);
+    const Eigen::VectorXd push = Eigen::VectorXd::Constant(m.n, sign * 1e4);
+    for (int k = 0; k < 100; ++k) integrate_reference(m, phi, push, lo, hi, ref, ref_dot);
+    reference_acceleration_bounds(m, phi, ref, ref_dot, lo, hi, lb, ub);
+    for (int j = 0; j < m.n; ++j) {
+      const double tau = m.servo_gain[j] * (ref[j] - phi[j]);
+      EXPECT_NEAR(tau, sign > 0 ? hi[j] : lo[j], 1e-9 * m.tau_max_Nm[j]) << m.robot.joint_name[j];
+      EXPECT_LE(sign > 0 ? ub[j] : -lb[j], 1e-6) << m.robot.joint_name[j];
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, JointLimits, ::testing::Values("hrp2", "hrp2a"));
 
 }  // namespace

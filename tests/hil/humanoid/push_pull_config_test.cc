@@ -3,8 +3,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
+#include "control/rbd/urdf_loader.h"
+#include "hil/humanoid/sole_rectangle.h"
 #include "humanoid_test_util.h"
 #include "tests/common/scenario_load_error.h"
 
@@ -70,6 +76,53 @@ TEST(PushPullConfig, ServoGroupMatchingNoJointIsRefused) {
   EXPECT_THAT(e, HasSubstr("typo-group.yaml:"));
   EXPECT_THAT(e, HasSubstr("robots[0]: cannot place the robot"));
   EXPECT_THAT(e, HasSubstr("elbw"));
+}
+
+// The soles' rectangles come from the robot file's <collision> boxes whose bottom face is the
+// sole plane: hrp2.urdf's 0.24 x 0.14 m boxes, 0.015 m forward and 0.015 m outward of the ankle.
+TEST(PushPullConfig, SoleRectangleFromTheRobotFile) {
+  const std::string urdf = humanoid_test::kConfig + "/robots/hrp2.urdf";
+  const control::rbd::Model model = control::rbd::load_urdf_file(urdf);
+  const control::humanoid::SoleRectangle r = sole_rectangle(model, urdf, "r_sole");
+  EXPECT_NEAR(r.x_min_m, -0.105, 1e-12);
+  EXPECT_NEAR(r.x_max_m, 0.135, 1e-12);
+  EXPECT_NEAR(r.y_min_m, -0.085, 1e-12);
+  EXPECT_NEAR(r.y_max_m, 0.055, 1e-12);
+  const control::humanoid::SoleRectangle l = sole_rectangle(model, urdf, "l_sole");
+  EXPECT_NEAR(l.y_min_m, -0.055, 1e-12);
+  EXPECT_NEAR(l.y_max_m, 0.085, 1e-12);
+  try {
+    (void)sole_rectangle(model, urdf, "r_hand");
+    FAIL() << "a frame with no sole box under it";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("hrp2.urdf: frame 'r_hand'"));
+    EXPECT_THAT(e.what(), HasSubstr("support rectangle is unknown"));
+  }
+}
+
+TEST(PushPullConfig, AnkleWindowMistakesAreReportedAtTheirKey) {
+  const std::string wide = error_of(
+      scenario_copy("push-1robot.yaml", "ankle-wide.yaml",
+                    {{"    generator:\n", "    generator:\n      ankle_cop_margin_m: 0.5\n"}}));
+  EXPECT_THAT(wide, HasSubstr("robots[0].generator.ankle_cop_margin_m"));
+  // A robot file whose sole boxes float above the sole frame: no rectangle, no window.
+  std::ifstream in(humanoid_test::kConfig + "/robots/hrp2.urdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  for (std::size_t at = urdf.find("-0.095\" rpy"); at != std::string::npos;
+       at = urdf.find("-0.095\" rpy", at)) {
+    urdf.replace(at, 6, "-0.050");
+  }
+  const auto path = std::filesystem::temp_directory_path() / "moth-humanoid-test" / "raised.urdf";
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << urdf;
+  const std::string raised = error_of(
+      scenario_copy("push-1robot.yaml", "ankle-raised.yaml",
+                    {{humanoid_test::kConfig + "/robots/hrp2.urdf", path.string()},
+                     {"    generator:\n", "    generator:\n      ankle_cop_margin_m: 0.02\n"}}));
+  EXPECT_THAT(raised, HasSubstr("robots[0].generator: ankle_cop_margin_m:"));
+  EXPECT_THAT(raised, HasSubstr("support rectangle is unknown"));
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ TEST(PushPullScenario, TwoRobotsRunWithoutAllocatingAndReportTheMetrics) {
     EXPECT_EQ(run.result.cycles, 301u) << name;
     for (const char* m : kCommonMetrics) EXPECT_TRUE(run.metrics.has(m)) << name << ": " << m;
     for (const char* m : {"pull_foot_slip_m", "push_foot_slip_m", "min_cond_push_N",
-                          "min_cond_pull_N", "avg_norm_torque_push", "avg_norm_torque_pull"}) {
+                          "min_cond_pull_N", "avg_norm_torque_push", "avg_norm_torque_pull",
+                          "min_cop_edge_margin_push_m", "sole_edge_time_pull_s"}) {
       EXPECT_TRUE(run.metrics.has(m)) << name << ": " << m;
     }
     // Two 30-DOF robots: q, q_dot, tau, phi_ref, tau_n (5 x 30 each), the wrenches, poses, Cond.
@@ -77,6 +78,48 @@ TEST(PushPullScenario, PushOneRobotFirstSecondRarelyFallsBack) {
   EXPECT_LT(run.metrics.at("push_foot_slip_m"), 0.01);
 }
 
+// The one-robot files as shipped stand on the edge of their soles within 0.2 s: the hands' push
+// (pull) tips the robot back (forward) and the servo's ankle torque rolls each foot onto its heel
+// (toe); the soles' origins then move, which the slip metric reads. With the ankles' window
+// (`ankle_cop_margin_m`, control/humanoid/README.md "Soles") the centre of pressure stays inside
+// and the soles stay put. Measured over 0.75 s, stepped: shipped push / pull at the edge 0.61 /
+// 0.63 s, slip 1.5 / 2.0 mm; with a 2 cm margin 0 s, smallest margin 17 / 17 mm, slip 0.04 mm.
+// First, the foot's statics the window is built on, on the plant: the servo's ankle torque is
+// -M_y + h f_x (pitch) and -M_x - h f_y (roll) of the measured sole wrench, h = 0.105 m.
+TEST(PushPullScenario, AnkleWindowKeepsTheSolesFlat) {
+  for (const char* name : {"push-1robot.yaml", "pull-1robot.yaml"}) {
+    const std::string role = std::string(name).substr(0, 4);
+    const RunOutcome shipped_run = run_file(shipped(name), 0.75);
+    const RunOutcome window_run =
+        run_file(humanoid_test::scenario_copy(
+                     name, role + "-ankle-window.yaml",
+                     {{"    generator:\n", "    generator:\n      ankle_cop_margin_m: 0.02\n"}}),
+                 0.75);
+    humanoid_test::print_metrics(name, shipped_run);
+    humanoid_test::print_metrics("with the ankles' window", window_run);
+    expect_clean(window_run);
+    const auto column = [&](const char* s) { return shipped_run.column(role + "_" + s); };
+    const auto tau = column("tau_r_ankle_pitch_Nm"), tau_roll = column("tau_r_ankle_roll_Nm");
+    const auto fx = column("f_r_foot_x_N"), fy = column("f_r_foot_y_N"),
+               fz = column("f_r_foot_z_N");
+    const auto mx = column("m_r_foot_x_Nm"), my = column("m_r_foot_y_Nm");
+    for (std::size_t i = 0; i < tau.size(); ++i) {
+      if (fz[i] < 50.0) continue;
+      ASSERT_NEAR(tau[i], -my[i] + 0.105 * fx[i], 2.0) << name << " row " << i;
+      ASSERT_NEAR(tau_roll[i], -mx[i] - 0.105 * fy[i], 2.0) << name << " row " << i;
+    }
+    const auto m = [](const RunOutcome& run, const std::string& key) {
+      return run.metrics.at(key);
+    };
+    EXPECT_GT(m(shipped_run, "sole_edge_time_" + role + "_s"), 0.4) << name;
+    EXPECT_GT(m(shipped_run, role + "_foot_slip_m"), 1e-3) << name;
+    EXPECT_EQ(m(window_run, "sole_edge_time_" + role + "_s"), 0.0) << name;
+    EXPECT_GT(m(window_run, "min_cop_edge_margin_" + role + "_m"), 0.01) << name;
+    EXPECT_LT(m(window_run, role + "_foot_slip_m"), 1e-4) << name;
+    EXPECT_GT(m(window_run, "min_cond_" + role + "_N"), 0.0) << name;
+  }
+}
+
 TEST(PushPullScenario, SignalsCoverTheThesisFigures) {
   const RunOutcome run = run_file(shipped("push-pull-2robots-qp.yaml"), 0.05);
   const auto& names = run.signal_names;
@@ -85,7 +128,8 @@ TEST(PushPullScenario, SignalsCoverTheThesisFigures) {
         "pull_phi_ref_r_knee_rad", "push_tau_n_r_elbow", "pull_tau_norm_r_elbow",
         "push_f_r_hand_x_N", "pull_m_l_hand_y_Nm", "pull_f_r_foot_z_N", "push_cond_r_foot_N",
         "pull_cond_est_l_foot_N", "push_p_r_sole_x_m", "object_x_m", "object_pitch_rad",
-        "object_tilt_rad", "plant_us", "control_cycle_us"}) {
+        "object_tilt_rad", "plant_us", "control_cycle_us", "push_cop_r_foot_x_m",
+        "pull_cop_edge_margin_l_foot_m"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), s), names.end()) << s;
   }
 }
