@@ -161,7 +161,8 @@ void step(const GeneratorModel& model, GeneratorData& data, const GeneratorIn& i
   data.phi_window = phi;
   if (terms_ok && cfg.command_latency_s > 0.0) data.phi_window += cfg.command_latency_s * data.qd;
   if (terms_ok) {
-    ankle_torque_window(model, data.rbd, in.foot_wrench_sole, data.qd, data.tau_lo_Nm,
+    // The servo damps the velocity it measures, not the filtered one the terms use.
+    ankle_torque_window(model, data.rbd, in.foot_wrench_sole, in.v.tail(n), data.tau_lo_Nm,
                         data.tau_hi_Nm);
   } else {
     data.tau_lo_Nm = model.tau_min_Nm;

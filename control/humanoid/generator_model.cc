@@ -114,8 +114,7 @@ GeneratorModel make_generator_model(rbd::Model robot, const GeneratorConfig& con
   }
   m.inv_tau_max = m.tau_max_Nm.cwiseInverse();
   m.tau_min_Nm = -m.tau_max_Nm;
-  require(std::isfinite(config.cop_min_normal_force_N) && config.cop_min_normal_force_N >= 0.0,
-          "cop_min_normal_force_N must be >= 0");
+  require_positive(config.cop_min_normal_force_N, "cop_min_normal_force_N");
   require(!config.ankle_cop_window || config.sole_support_set,
           "ankle_cop_window needs the soles' support rectangles (sole_support)");
   require(std::isfinite(config.cop_margin_m) && config.cop_margin_m >= 0.0,

@@ -7,16 +7,23 @@ namespace moth::control::humanoid {
 namespace {
 
 // eq. 4.15: the torque window around the measured phi intersected with the structural range.
-// When phi is so far outside the range that the two do not meet, the window is the reference
-// that pulls back with the full torque.
-// tau_lo <= tau_hi is the torque window (the effort limits, or narrower: sole_support.h).
+// tau_lo <= tau_hi is the torque window (the effort limits, or narrower: sole_support.h). When
+// the two do not meet: with phi outside the range, the reference that pulls back with the full
+// torque; inside it (a window that does not hold 0, near a limit), the limit the window points
+// at (the structure wins over the narrowed torque).
 void position_window(const GeneratorModel& m, int j, double phi, double tau_lo, double tau_hi,
                      double* lo, double* hi) {
   *lo = std::max(phi + tau_lo / m.servo_gain[j], m.position_min[j]);
   *hi = std::min(phi + tau_hi / m.servo_gain[j], m.position_max[j]);
   if (*lo > *hi) {
-    const double reach = m.tau_max_Nm[j] / m.servo_gain[j];
-    const double back = phi > m.position_max[j] ? phi - reach : phi + reach;
+    double back = 0.0;
+    if (phi > m.position_max[j] || phi < m.position_min[j]) {
+      const double reach = m.tau_max_Nm[j] / m.servo_gain[j];
+      back = phi > m.position_max[j] ? phi - reach : phi + reach;
+    } else {
+      back = phi + tau_lo / m.servo_gain[j] > m.position_max[j] ? m.position_max[j]
+                                                                : m.position_min[j];
+    }
     *lo = back;
     *hi = back;
   }

@@ -20,7 +20,8 @@ void scaled_range(double k, double lo, double hi, double* out_lo, double* out_hi
 void centre_of_pressure(const GeneratorConfig& config, int foot, const Vector6& foot_wrench_sole,
                         Eigen::Vector2d& cop_m, double& edge_margin_m) {
   const double fz = foot_wrench_sole[2];
-  if (!config.sole_support_set || !(fz >= config.cop_min_normal_force_N)) {
+  if (!config.sole_support_set || !foot_wrench_sole.allFinite() ||
+      !(fz >= config.cop_min_normal_force_N)) {
     cop_m.setConstant(std::numeric_limits<double>::quiet_NaN());
     edge_margin_m = std::numeric_limits<double>::quiet_NaN();
     return;
@@ -39,6 +40,7 @@ void ankle_torque_window(const GeneratorModel& model, const rbd::Data& kinematic
   const GeneratorConfig& cfg = model.config;
   if (!cfg.ankle_cop_window) return;
   for (std::size_t f = 0; f < 2; ++f) {
+    if (!foot_wrench_sole[f].allFinite()) continue;  // no measurement: the effort window
     const SoleRectangle& r = cfg.sole_support[f];
     const Vector3 force = foot_wrench_sole[f].head<3>();
     const Vector3 moment = foot_wrench_sole[f].tail<3>();

@@ -1,5 +1,6 @@
 #include "hil/humanoid/push_pull_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <numbers>
@@ -144,7 +145,34 @@ void read_generator(Map& g, PushPullRobotConfig& robot, double period_s) {
   c.ankle_cop_window = g.has("ankle_cop_margin_m");
   c.cop_margin_m = g.number_or("ankle_cop_margin_m", c.cop_margin_m, Range::closed(0.0, 0.1));
   c.cop_min_normal_force_N =
-      g.number_or("cop_min_normal_force_N", c.cop_min_normal_force_N, Range::non_negative());
+      g.number_or("cop_min_normal_force_N", c.cop_min_normal_force_N, Range::positive());
+}
+
+// The soles' rectangles from the robot file: the centre-of-pressure metrics need them, the
+// ankles' window cannot do without them (then a file without sole boxes, or a margin that
+// leaves no rectangle, is an error at ankle_cop_margin_m).
+void read_sole_support(Map& g, const control::rbd::Model& model, const std::string& urdf_path,
+                       hum::GeneratorConfig& c) {
+  try {
+    for (std::size_t f = 0; f < 2; ++f) {
+      c.sole_support[f] = sole_rectangle(model, urdf_path, c.sole_frames[f]);
+    }
+    c.sole_support_set = true;
+  } catch (const std::exception& e) {
+    if (c.ankle_cop_window) g.where("ankle_cop_margin_m").error(e.what());
+    return;
+  }
+  if (!c.ankle_cop_window) return;
+  for (std::size_t f = 0; f < 2; ++f) {
+    const hum::SoleRectangle& s = c.sole_support[f];
+    const double narrowest = std::min(s.x_max_m - s.x_min_m, s.y_max_m - s.y_min_m);
+    if (2.0 * c.cop_margin_m >= narrowest) {
+      g.where("ankle_cop_margin_m")
+          .error("expected less than half the sole's narrowest side (" + c.sole_frames[f] + ": " +
+                 std::to_string(narrowest) + " m), got " + std::to_string(c.cop_margin_m));
+      return;
+    }
+  }
 }
 
 Eigen::Vector3d hand_in_world(const control::rbd::Model& model, const ode::RobotPlacementModel& r,
@@ -197,6 +225,7 @@ void read_robot(Map& r, const config::Document& doc, double period_s, PushPullSc
   {
     Map g = r.map("generator");
     read_generator(g, robot, period_s);
+    if (loaded) read_sole_support(g, model, placement.urdf_path, robot.generator);
     g.done();
   }
   if (!loaded || r.error_count() != before) return;
@@ -204,20 +233,6 @@ void read_robot(Map& r, const config::Document& doc, double period_s, PushPullSc
     const ode::JointServo servo = ode::make_joint_servo(model, placement.servo);
     robot.generator.servo_gain_Nm_per_rad = servo.gain_Nm_per_rad;
     robot.generator.servo_damping_Nms_per_rad = servo.damping_Nms_per_rad;
-    // The soles' rectangles from the robot file: the centre-of-pressure metrics need them,
-    // the ankles' window cannot do without them.
-    try {
-      for (std::size_t f = 0; f < 2; ++f) {
-        robot.generator.sole_support[f] =
-            sole_rectangle(model, placement.urdf_path, robot.generator.sole_frames[f]);
-      }
-      robot.generator.sole_support_set = true;
-    } catch (const std::exception& e) {
-      if (robot.generator.ankle_cop_window) {
-        r.where("generator").error(std::string("ankle_cop_margin_m: ") + e.what());
-        return;
-      }
-    }
     const double half = 0.5 * out.world.object.size_m.x();
     const double reach = hand_in_world(model, placement, "r_hand").x();
     placement.base_x_m = side == "minus_x" ? -half - reach : half - reach;

@@ -219,6 +219,7 @@ void Executive::cycle_thread_main() {
       if (request == Request::kStart) break;
       apply(Event::kStop);
       mark_this_thread_rt(false);
+      thread_done_.store(true, std::memory_order_release);  // no row will come
       return;
     }
     sleep_until_ns(monotonic_now_ns() + 100'000);

@@ -91,6 +91,28 @@ TEST_P(JointLimits, NarrowedTorqueWindowIsEnforced) {
   }
 }
 
+// A window that does not hold 0 (an ankle asked for torque one way only) next to a structural
+// limit: the window and the range do not meet, and the reference goes to the limit the window
+// points at, not to the full effort the other way.
+TEST_P(JointLimits, OneSidedWindowAtALimitStopsAtTheLimit) {
+  const GeneratorModel m = make_model(GetParam(), config_of(GeneratorKind::kQp));
+  const Eigen::VectorXd reach = m.tau_max_Nm.cwiseQuotient(m.servo_gain);
+  for (const double sign : {1.0, -1.0}) {
+    // 10 % of the effort window from the limit, the window asking for 50 % toward it and more.
+    const Eigen::VectorXd phi = sign > 0 ? Eigen::VectorXd(m.position_max - 0.1 * reach)
+                                         : Eigen::VectorXd(m.position_min + 0.1 * reach);
+    const Eigen::VectorXd lo =
+        sign > 0 ? Eigen::VectorXd(0.5 * m.tau_max_Nm) : Eigen::VectorXd(-m.tau_max_Nm);
+    const Eigen::VectorXd hi =
+        sign > 0 ? Eigen::VectorXd(m.tau_max_Nm) : Eigen::VectorXd(-0.5 * m.tau_max_Nm);
+    Eigen::VectorXd ref = phi, ref_dot = Eigen::VectorXd::Zero(m.n);
+    integrate_reference(m, phi, Eigen::VectorXd::Zero(m.n), lo, hi, ref, ref_dot);
+    for (int j = 0; j < m.n; ++j) {
+      EXPECT_EQ(ref[j], sign > 0 ? m.position_max[j] : m.position_min[j]) << m.robot.joint_name[j];
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, JointLimits, ::testing::Values("hrp2", "hrp2a"));
 
 }  // namespace

@@ -137,6 +137,24 @@ TEST(SoleSupport, AnkleWindowLeavesRoomForTheServoDampingAndStaysInTheEffort) {
   EXPECT_NEAR(hi[pitch] - lo[pitch], (0.24 - 0.04) * 20.0, 1e-9);
 }
 
+TEST(SoleSupport, AWrenchThatIsNotFiniteLeavesTheEffortWindowAndNoCentreOfPressure) {
+  const GeneratorModel m = make_model("hrp2", window_config(0.02));
+  Standing s(m);
+  std::array<Vector6, 2> w;
+  w[0] << 0.0, 0.0, 300.0, std::nan(""), 0.0, 0.0;
+  w[1] << 0.0, 0.0, 300.0, 0.0, 0.0, 0.0;
+  Eigen::VectorXd lo(m.n), hi(m.n);
+  ankle_torque_window(m, s.kinematics, w, Eigen::VectorXd::Zero(m.n), lo, hi);
+  const int right = joint(m, "r_ankle_roll"), left = joint(m, "l_ankle_roll");
+  EXPECT_EQ(lo[right], -m.tau_max_Nm[right]);
+  EXPECT_EQ(hi[right], m.tau_max_Nm[right]);
+  EXPECT_LT(hi[left], m.tau_max_Nm[left]);  // the other foot keeps its window
+  Eigen::Vector2d cop;
+  double margin = 0.0;
+  centre_of_pressure(m.config, kRight, w[0], cop, margin);
+  EXPECT_TRUE(std::isnan(margin));
+}
+
 TEST(SoleSupport, WithoutTheWindowEveryJointHasItsEffortWindow) {
   GeneratorConfig c = window_config(0.02);
   c.ankle_cop_window = false;

@@ -2,6 +2,7 @@
 // file, line, key and what was expected (exit code 2 in `moth run`, through ConfigError).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "hil/humanoid/sole_rectangle.h"
 #include "humanoid_test_util.h"
 #include "tests/common/scenario_load_error.h"
+#include "tests/common/temp_file.h"
 
 namespace moth::hil {
 namespace {
@@ -105,6 +107,12 @@ TEST(PushPullConfig, AnkleWindowMistakesAreReportedAtTheirKey) {
       scenario_copy("push-1robot.yaml", "ankle-wide.yaml",
                     {{"    generator:\n", "    generator:\n      ankle_cop_margin_m: 0.5\n"}}));
   EXPECT_THAT(wide, HasSubstr("robots[0].generator.ankle_cop_margin_m"));
+  // In range, but the 0.14 m wide sole has no room left inside 2 x 0.08 m.
+  const std::string too_wide = error_of(
+      scenario_copy("push-1robot.yaml", "ankle-too-wide.yaml",
+                    {{"    generator:\n", "    generator:\n      ankle_cop_margin_m: 0.08\n"}}));
+  EXPECT_THAT(too_wide, HasSubstr("robots[0].generator.ankle_cop_margin_m: expected less than half "
+                                  "the sole's narrowest side"));
   // A robot file whose sole boxes float above the sole frame: no rectangle, no window.
   std::ifstream in(humanoid_test::kConfig + "/robots/hrp2.urdf");
   std::stringstream text;
@@ -114,14 +122,13 @@ TEST(PushPullConfig, AnkleWindowMistakesAreReportedAtTheirKey) {
        at = urdf.find("-0.095\" rpy", at)) {
     urdf.replace(at, 6, "-0.050");
   }
-  const auto path = std::filesystem::temp_directory_path() / "moth-humanoid-test" / "raised.urdf";
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path) << urdf;
+  const std::string path = moth::test::write_temp_file(
+      "moth-humanoid-config-test-" + std::to_string(::getpid()), "raised.urdf", urdf);
   const std::string raised = error_of(
       scenario_copy("push-1robot.yaml", "ankle-raised.yaml",
-                    {{humanoid_test::kConfig + "/robots/hrp2.urdf", path.string()},
+                    {{humanoid_test::kConfig + "/robots/hrp2.urdf", path},
                      {"    generator:\n", "    generator:\n      ankle_cop_margin_m: 0.02\n"}}));
-  EXPECT_THAT(raised, HasSubstr("robots[0].generator: ankle_cop_margin_m:"));
+  EXPECT_THAT(raised, HasSubstr("robots[0].generator.ankle_cop_margin_m: "));
   EXPECT_THAT(raised, HasSubstr("support rectangle is unknown"));
 }
 
