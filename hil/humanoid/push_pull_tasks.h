@@ -164,6 +164,9 @@ class PlantTask final : public rt::Task {
   rt::Status step(const rt::CycleTime& time) noexcept override;
   void after_step(const rt::CycleTime& time) noexcept override;
   void report(rt::Metrics& metrics) const override;
+  // The world and models it steps, for tools that look at a scenario without running it
+  // (moth statics). Non-RT.
+  [[nodiscard]] PushPullShared& shared() noexcept { return shared_; }
 
  private:
   struct RobotSignals {

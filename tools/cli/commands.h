@@ -20,5 +20,6 @@ void add_plot_command(CLI::App& app);          // moth plot           (plot_comm
 void add_operator_command(CLI::App& app);      // moth operator       (operator_command.cc)
 void add_devsim_command(CLI::App& app);        // moth devsim         (devsim_command.cc)
 void add_fit_command(CLI::App& app);           // moth fit            (fit_command.cc)
+void add_statics_command(CLI::App& app);       // moth statics        (statics_command.cc)
 
 }  // namespace moth::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   moth::cli::add_operator_command(app);
   moth::cli::add_devsim_command(app);
   moth::cli::add_fit_command(app);
+  moth::cli::add_statics_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -13,3 +13,6 @@ endif()
 # The two-robot files' plant on the hardware thread: short, threaded (TSan checks the hand-over).
 moth_add_test(hil_humanoid_concurrent_plant_test SOURCES concurrent_plant_test.cc
               LIBS moth_hil_catalog LABELS integration threaded TIMEOUT 300)
+# Whether a scenario can stand (moth statics), and the tipping model against the plant.
+moth_add_test(hil_humanoid_statics_test SOURCES push_pull_statics_test.cc LIBS moth_hil_catalog
+              LABELS integration TIMEOUT 120)

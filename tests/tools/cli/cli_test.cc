@@ -351,3 +351,17 @@ TEST(MothCli, DelayFileFromAnotherRigWarnsOrIsRefused) {
   EXPECT_EQ(clean.exit_code, 0) << clean.output;
   EXPECT_THAT(clean.output, ::testing::Not(HasSubstr("warning")));
 }
+
+TEST(MothStatics, PrintsTheFiguresAndRefusesAnotherKind) {
+  const std::string dir = std::string(MOTH_SOURCE_DIR) + "/config/scenarios/";
+  const Result r = run("statics " + dir + "push-pull-2robots-qp.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("object_breakaway_force_N: 1569.6"));
+  EXPECT_THAT(r.output, HasSubstr("lift_for_friction_N: 412.0"));
+  EXPECT_THAT(r.output, HasSubstr("push_tipping_force_N: "));
+  EXPECT_THAT(r.output, HasSubstr("feet_hold: no"));
+  const Result other = run("statics " + kDemo);
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.output, HasSubstr("not a push/pull scenario"));
+  EXPECT_EQ(run("statics " + dir + "no-such-file.yaml").exit_code, 2);
+}
