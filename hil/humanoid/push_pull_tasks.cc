@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/rbd/urdf_loader.h"
+#include "hil/humanoid/push_pull_statics.h"
 #include "rt/core/cycle_stats.h"
 
 namespace moth::hil {
@@ -375,6 +376,19 @@ void PushPullMetricsTask::configure(rt::TaskSetup& setup) {
   period_s_ = setup.period_s;
   robots_.resize(shared_.world->robot_count());
   control_us_ = setup.signals.add("control_cycle_us");
+  // Whether the run could start its object with the feet flat, next to what it did (the
+  // generators configured first and settled the world).
+  settle_world(shared_, period_s_);
+  const PushPullStatics statics = push_pull_statics(shared_);
+  statics_metrics_ = {{"statics_breakaway_force_N", statics.breakaway_force_N},
+                      {"statics_feet_friction_N", statics.feet_friction_N},
+                      {"statics_lift_for_friction_N", statics.lift_for_friction_N},
+                      {"statics_lift_to_stand_N", statics.lift_to_stand_N}};
+  for (std::size_t r = 0; r < statics.robots.size(); ++r) {
+    statics_metrics_.emplace_back(
+        std::string("statics_tipping_force_") + role_name(shared_.model.robots[r].role) + "_N",
+        statics.robots[r].tipping_force_N);
+  }
 }
 
 rt::Status PushPullMetricsTask::start(const rt::CycleTime& /*time*/) noexcept {
@@ -457,6 +471,9 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
     max_norm = std::max(max_norm, m.max_norm_torque);
   }
   metrics.set("max_abs_norm_torque", max_norm);
+  for (const auto& [key, value] : statics_metrics_) {
+    if (std::isfinite(value)) metrics.set(key, value);  // none without tipping figures
+  }
   rt::HistogramSnapshot all;
   std::uint64_t failures = 0;
   std::uint64_t relaxed = 0;

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/humanoid/generator.h"
@@ -234,6 +235,8 @@ class PushPullMetricsTask final : public rt::Task {
   std::chrono::steady_clock::time_point wall0_{}, wall_last_{};
   rt::LogHistogram control_cycle_;  // every task of the cycle but the plant
   double* control_us_{nullptr};
+  // The settled world's statics (push_pull_statics.h) as statics_* metrics, taken at configure.
+  std::vector<std::pair<std::string, double>> statics_metrics_;
 };
 
 }  // namespace moth::hil

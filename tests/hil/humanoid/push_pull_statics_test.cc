@@ -152,6 +152,9 @@ void expect_tipping_as_the_plant(const std::string& file, const std::string& rol
   std::printf("%s: at the edge after %zu cycles with %.1f N of hand load; the model: %.1f N\n",
               file.c_str(), k, load_N, model_N);
   EXPECT_NEAR(load_N, model_N, 0.25 * model_N);
+  // summary.json carries the same figures next to what the run did.
+  EXPECT_NEAR(run.metrics.at("statics_tipping_force_" + role + "_N"), robot.tipping_force_N, 1e-9);
+  EXPECT_NEAR(run.metrics.at("statics_breakaway_force_N"), 0.8 * 25.0 * kG, 1e-9);
 }
 
 TEST(PushPullStatics, TheTippingForceIsWhereThePlantsSolesReachTheirEdge) {
