@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 namespace moth::hil::config {
 namespace {
@@ -21,6 +22,16 @@ void read_rt_setup(Map& map, rt::RtSetupConfig& rt) {
   rt.priority = static_cast<int>(map.integer_or("priority", rt.priority, 0, 99));
   rt.cpu = static_cast<int>(map.integer_or("cpu", rt.cpu, -1, 1023));
   rt.hardware_cpu = static_cast<int>(map.integer_or("hardware_cpu", rt.hardware_cpu, -1, 1023));
+  // The hardware thread steps beside the cycle thread at the same SCHED_FIFO priority: on one
+  // CPU they take turns, so the concurrency the file asks for would be a serial cycle that
+  // overruns where the sequential one would not.
+  if (rt.cpu >= 0 && rt.hardware_cpu == rt.cpu) {
+    map.where("hardware_cpu")
+        .error("expected a CPU other than rt.cpu (" + std::to_string(rt.cpu) +
+               "): the hardware thread runs beside the cycle thread, got " +
+               std::to_string(rt.hardware_cpu));
+    rt.hardware_cpu = -1;
+  }
   rt.stack_prefault_bytes =
       map.integer_or("stack_prefault_kB", static_cast<long>(rt.stack_prefault_bytes / kKiB), 0,
                      65536) *

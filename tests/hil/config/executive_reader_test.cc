@@ -66,5 +66,27 @@ TEST(ExecutiveReader, AZeroPeriodIsOneErrorAndKeepsTheDefault) {
   EXPECT_EQ(c.period_ns, rt::ExecutiveConfig{}.period_ns);  // nothing downstream divides by 0
 }
 
+TEST(ExecutiveReader, TheHardwareThreadOnTheCycleThreadsCpuIsRefused) {
+  Document doc = Document::parse("rt: {cpu: 1, hardware_cpu: 1}\n", "e.yaml");
+  Map root = doc.root();
+  rt::ExecutiveConfig c;
+  read_executive(root, c);
+  root.done();
+  ASSERT_EQ(doc.errors().size(), 1U);
+  EXPECT_THAT(doc.errors()[0], ::testing::HasSubstr("hardware_cpu: expected a CPU other than "
+                                                    "rt.cpu (1)"));
+  EXPECT_EQ(c.rt.hardware_cpu, -1);
+  // Unpinned cycle thread, or another CPU: fine.
+  for (const char* text : {"rt: {hardware_cpu: 1}\n", "rt: {cpu: 0, hardware_cpu: 1}\n"}) {
+    Document ok = Document::parse(text, "e.yaml");
+    Map r = ok.root();
+    rt::ExecutiveConfig k;
+    read_executive(r, k);
+    r.done();
+    EXPECT_FALSE(ok.has_errors()) << text;
+    EXPECT_EQ(k.rt.hardware_cpu, 1);
+  }
+}
+
 }  // namespace
 }  // namespace moth::hil::config
