@@ -2,9 +2,11 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "control/rbd/urdf_loader.h"
 #include "hil/humanoid/humanoid_scenarios.h"
+#include "hil/humanoid/push_pull_statics.h"
 #include "hil/humanoid/push_pull_tasks.h"
 
 namespace moth::hil {
@@ -29,6 +31,12 @@ void build_push_pull_scenario(config::Map& root, const config::Document& doc, Sc
   }
   for (const auto& g : shared->generators) {
     shared->channels.push_back(std::make_unique<RobotChannel>(g));
+  }
+  // Settled here rather than at the first configure (settle_world runs once), so that the
+  // statics can warn before the run, moth check-config included. Same thread, same steps.
+  settle_world(*shared, period_s);
+  for (ScenarioWarning& w : statics_warnings(push_pull_statics(*shared))) {
+    out.warnings.push_back(std::move(w));
   }
   for (std::size_t r = 0; r < shared->generators.size(); ++r) {
     out.tasks.push_back(std::make_unique<GeneratorTask>(*shared, r));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace moth::hil {
 namespace {
@@ -103,6 +104,28 @@ PushPullStatics push_pull_statics(const PushPullShared& shared) {
   if (out.robots.empty()) out.tipping_force_N = out.lift_to_stand_N = kNaN;
   out.feet_hold = out.feet_friction_N >= out.breakaway_force_N;
   out.robots_stand = out.lift_to_stand_N == 0.0;  // false when NaN
+  return out;
+}
+
+std::vector<ScenarioWarning> statics_warnings(const PushPullStatics& s) {
+  const auto newtons = [](double f) { return std::to_string(std::lround(f)) + " N"; };
+  std::vector<ScenarioWarning> out;
+  if (!s.feet_hold) {
+    out.push_back({kFeetCannotHold, "the robots' feet hold at most " + newtons(s.feet_friction_N) +
+                                        " (mu_s of their weight) against the object's breakaway " +
+                                        newtons(s.breakaway_force_N) + " unless they carry " +
+                                        newtons(s.lift_for_friction_N) + " of it (moth statics)"});
+  }
+  if (!s.robots_stand && !std::isnan(s.lift_to_stand_N)) {
+    const std::string remedy =
+        s.lift_to_stand_N < s.object_weight_N
+            ? "standing needs them to carry " + newtons(s.lift_to_stand_N) + " of it"
+            : "no lift short of its weight lets them stand";
+    out.push_back(
+        {kRobotsTip, "the robots tip over their soles' edges at " + newtons(s.tipping_force_N) +
+                         " of hand load in all, below the object's breakaway " +
+                         newtons(s.breakaway_force_N) + "; " + remedy + " (moth statics)"});
+  }
   return out;
 }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "hil/humanoid/push_pull_tasks.h"
+#include "hil/scenario/scenario.h"
 
 namespace moth::hil {
 
@@ -71,5 +72,11 @@ double tipping_force_N(const RobotStatics& robot, double hand_force_up_N);
 // generators' configs (the robot files' sole boxes); a robot without them gets NaN tipping
 // figures. No allocation beyond the result's vector; not for the cycle.
 PushPullStatics push_pull_statics(const PushPullShared& shared);
+
+// Scenario warnings (printed by moth run and moth check-config, in summary.json) for a world
+// that cannot start its object with the robots standing; keys stable for scripts.
+inline constexpr const char* kFeetCannotHold = "push_pull_feet_cannot_hold";
+inline constexpr const char* kRobotsTip = "push_pull_robots_tip";
+std::vector<ScenarioWarning> statics_warnings(const PushPullStatics& statics);
 
 }  // namespace moth::hil

@@ -99,12 +99,13 @@ struct PushPullShared {
   std::vector<std::unique_ptr<RobotChannel>> channels;
   StepTimer plant_timer;
   PlantSnapshot published;  // written by the plant's after_step (and settle_world)
-  bool settled{false};  // settle_world has run (the first task to configure runs it)
+  bool settled{false};      // settle_world has run (at load; else the first task to configure)
 };
 
 // The robots settled on their soles with phi_ref = q0 for settle_s, the welds taking the hands'
-// load, and the sensors latched into every channel. Once: the generators' configure-time step
-// needs settled sensors (its phi_0, the hands' grasp pose) and they configure before the plant.
+// load, and the sensors latched into every channel. Once: the builder runs it at load (the
+// statics warnings need the settled world) and the generators' configure-time step needs settled
+// sensors (its phi_0, the hands' grasp pose), so configure calls it too, for worlds built by hand.
 void settle_world(PushPullShared& shared, double dt_s);
 
 class GeneratorTask final : public rt::Task {

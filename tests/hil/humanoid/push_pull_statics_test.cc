@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "control/rbd/center_of_mass.h"
 #include "control/rbd/data.h"
@@ -116,6 +117,28 @@ TEST(PushPullStatics, ALightObjectCanBeStartedStanding) {
   EXPECT_TRUE(st.feet_hold);
   EXPECT_TRUE(st.robots_stand);
   EXPECT_DOUBLE_EQ(st.lift_to_stand_N, 0.0);
+}
+
+// The keys of a loaded scenario's statics warnings.
+std::vector<std::string> statics_warning_keys(const Scenario& scenario) {
+  std::vector<std::string> keys;
+  for (const ScenarioWarning& w : scenario.warnings) {
+    if (w.key == kFeetCannotHold || w.key == kRobotsTip) keys.push_back(w.key);
+  }
+  return keys;
+}
+
+TEST(PushPullStatics, LoadingWarnsOfWhatCannotStand) {
+  const Scenario two = load_scenario(ht::shipped("push-pull-2robots-qp.yaml"));
+  EXPECT_EQ(statics_warning_keys(two), (std::vector<std::string>{kFeetCannotHold, kRobotsTip}));
+  ASSERT_FALSE(two.warnings.empty());
+  EXPECT_NE(two.warnings[0].message.find("unless they carry 412 N"), std::string::npos)
+      << two.warnings[0].message;
+  const Scenario push = load_scenario(ht::shipped("push-1robot.yaml"));
+  EXPECT_EQ(statics_warning_keys(push), (std::vector<std::string>{kRobotsTip}));
+  const Scenario light = load_scenario(ht::scenario_copy(
+      "push-1robot.yaml", "statics-5kg-warn.yaml", {{"mass_kg: 25", "mass_kg: 5"}}));
+  EXPECT_TRUE(statics_warning_keys(light).empty());
 }
 
 TEST(PushPullStatics, ANonPushPullScenarioHasNoPlant) {

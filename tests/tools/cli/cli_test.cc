@@ -364,4 +364,8 @@ TEST(MothStatics, PrintsTheFiguresAndRefusesAnotherKind) {
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_THAT(other.output, HasSubstr("not a push/pull scenario"));
   EXPECT_EQ(run("statics " + dir + "no-such-file.yaml").exit_code, 2);
+  // check-config says it too, as a warning: the file is valid.
+  const Result check = run("check-config " + dir + "push-pull-2robots-qp.yaml");
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_THAT(check.output, HasSubstr("warning [push_pull_feet_cannot_hold]"));
 }
