@@ -35,7 +35,8 @@ void build_push_pull_scenario(config::Map& root, const config::Document& doc, Sc
   // Settled here rather than at the first configure (settle_world runs once), so that the
   // statics can warn before the run, moth check-config included. Same thread, same steps.
   settle_world(*shared, period_s);
-  for (ScenarioWarning& w : statics_warnings(push_pull_statics(*shared))) {
+  shared->statics = push_pull_statics(*shared);
+  for (ScenarioWarning& w : statics_warnings(shared->statics)) {
     out.warnings.push_back(std::move(w));
   }
   for (std::size_t r = 0; r < shared->generators.size(); ++r) {

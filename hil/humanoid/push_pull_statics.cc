@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include "hil/humanoid/push_pull_tasks.h"
+
 namespace moth::hil {
 namespace {
 

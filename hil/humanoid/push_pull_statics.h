@@ -18,10 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "hil/humanoid/push_pull_tasks.h"
 #include "hil/scenario/scenario.h"
 
 namespace moth::hil {
+
+struct PushPullShared;  // push_pull_tasks.h, which keeps the load-time result as `statics`
 
 struct RobotStatics {
   std::string name;
@@ -68,9 +69,9 @@ struct PushPullStatics {
 // carrying part of the object): (m g d_c - F_up d_h) / h. NaN without tipping figures.
 double tipping_force_N(const RobotStatics& robot, double hand_force_up_N);
 
-// From the world as it stands (call settle_world first). The soles' rectangles come from the
-// generators' configs (the robot files' sole boxes); a robot without them gets NaN tipping
-// figures. No allocation beyond the result's vector; not for the cycle.
+// From the world as it stands (settle_world first; the builder does both at load). The soles'
+// rectangles come from the generators' configs (the robot files' sole boxes); a robot without them
+// gets NaN tipping figures. No allocation beyond the result's vector; not for the cycle.
 PushPullStatics push_pull_statics(const PushPullShared& shared);
 
 // Scenario warnings (printed by moth run and moth check-config, in summary.json) for a world

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "control/rbd/urdf_loader.h"
-#include "hil/humanoid/push_pull_statics.h"
 #include "rt/core/cycle_stats.h"
 
 namespace moth::hil {
@@ -376,19 +375,6 @@ void PushPullMetricsTask::configure(rt::TaskSetup& setup) {
   period_s_ = setup.period_s;
   robots_.resize(shared_.world->robot_count());
   control_us_ = setup.signals.add("control_cycle_us");
-  // Whether the run could start its object with the feet flat, next to what it did (the
-  // generators configured first and settled the world).
-  settle_world(shared_, period_s_);
-  const PushPullStatics statics = push_pull_statics(shared_);
-  statics_metrics_ = {{"statics_breakaway_force_N", statics.breakaway_force_N},
-                      {"statics_feet_friction_N", statics.feet_friction_N},
-                      {"statics_lift_for_friction_N", statics.lift_for_friction_N},
-                      {"statics_lift_to_stand_N", statics.lift_to_stand_N}};
-  for (std::size_t r = 0; r < statics.robots.size(); ++r) {
-    statics_metrics_.emplace_back(
-        std::string("statics_tipping_force_") + role_name(shared_.model.robots[r].role) + "_N",
-        statics.robots[r].tipping_force_N);
-  }
 }
 
 rt::Status PushPullMetricsTask::start(const rt::CycleTime& /*time*/) noexcept {
@@ -471,8 +457,20 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
     max_norm = std::max(max_norm, m.max_norm_torque);
   }
   metrics.set("max_abs_norm_torque", max_norm);
-  for (const auto& [key, value] : statics_metrics_) {
-    if (std::isfinite(value)) metrics.set(key, value);  // none without tipping figures
+  // Whether the run could have started its object standing, next to what it did (absent when
+  // not finite: no tipping figures, or no lift enough).
+  const PushPullStatics& statics = shared_.statics;
+  const auto set_finite = [&metrics](const std::string& key, double value) {
+    if (std::isfinite(value)) metrics.set(key, value);
+  };
+  set_finite("statics_breakaway_force_N", statics.breakaway_force_N);
+  set_finite("statics_feet_friction_N", statics.feet_friction_N);
+  set_finite("statics_lift_for_friction_N", statics.lift_for_friction_N);
+  set_finite("statics_lift_to_stand_N", statics.lift_to_stand_N);
+  for (std::size_t r = 0; r < statics.robots.size(); ++r) {
+    set_finite(
+        std::string("statics_tipping_force_") + role_name(shared_.model.robots[r].role) + "_N",
+        statics.robots[r].tipping_force_N);
   }
   rt::HistogramSnapshot all;
   std::uint64_t failures = 0;

@@ -23,6 +23,7 @@
 
 #include "control/humanoid/generator.h"
 #include "hil/humanoid/push_pull_config.h"
+#include "hil/humanoid/push_pull_statics.h"
 #include "plant/ode/push_pull_world.h"
 #include "rt/core/histogram.h"
 #include "rt/core/task.h"
@@ -100,6 +101,9 @@ struct PushPullShared {
   StepTimer plant_timer;
   PlantSnapshot published;  // written by the plant's after_step (and settle_world)
   bool settled{false};      // settle_world has run (at load; else the first task to configure)
+  // The settled world's statics, computed once by the builder at load: its warnings, the
+  // statics_* metrics and moth statics all read this.
+  PushPullStatics statics;
 };
 
 // The robots settled on their soles with phi_ref = q0 for settle_s, the welds taking the hands'
@@ -236,8 +240,6 @@ class PushPullMetricsTask final : public rt::Task {
   std::chrono::steady_clock::time_point wall0_{}, wall_last_{};
   rt::LogHistogram control_cycle_;  // every task of the cycle but the plant
   double* control_us_{nullptr};
-  // The settled world's statics (push_pull_statics.h) as statics_* metrics, taken at configure.
-  std::vector<std::pair<std::string, double>> statics_metrics_;
 };
 
 }  // namespace moth::hil

@@ -4,10 +4,10 @@
 // tipping force (hil/humanoid/push_pull_statics.h has the model). One "key: value" line per
 // figure, units in the keys, so scripts can read it. Exit 0 printed, 2 bad input (a config
 // error, a scenario of another kind).
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hil/catalog/catalog.h"
 #include "hil/humanoid/push_pull_statics.h"
@@ -31,9 +31,8 @@ int print_statics(const std::string& path) {
                  path.c_str());
     return 2;
   }
-  hil::PushPullShared& shared = plant->shared();
-  hil::settle_world(shared, static_cast<double>(scenario.executive.period_ns) * 1e-9);
-  const hil::PushPullStatics s = hil::push_pull_statics(shared);
+  const hil::PushPullShared& shared = plant->shared();
+  const hil::PushPullStatics& s = shared.statics;  // computed at load, on the settled world
   std::printf(
       "moth statics %s: quasi-static, after %.2f s of settling (sagittal plane, world x; "
       "no vertical hand force, no dynamics)\n",
@@ -61,27 +60,12 @@ int print_statics(const std::string& path) {
   std::printf("lift_to_stand_N: %.1f\n", s.lift_to_stand_N);
   std::printf("feet_hold: %s\n", yes_no(s.feet_hold));
   std::printf("robots_stand: %s\n", yes_no(s.robots_stand));
-  if (s.feet_hold) {
-    std::printf("verdict_feet: the feet hold the breakaway force\n");
-  } else {
-    std::printf("verdict_feet: the feet hold it only if the robots carry %.0f N of the object\n",
-                s.lift_for_friction_N);
+  // The verdicts are the load's warnings (moth run and check-config print the same).
+  const std::vector<hil::ScenarioWarning> verdicts = hil::statics_warnings(s);
+  for (const hil::ScenarioWarning& w : verdicts) {
+    std::printf("verdict [%s]: %s\n", w.key.c_str(), w.message.c_str());
   }
-  if (s.robots_stand) {
-    std::printf("verdict_balance: the robots stand at the breakaway force\n");
-  } else if (std::isnan(s.lift_to_stand_N)) {
-    std::printf(
-        "verdict_balance: no tipping figures (a robot without an x offset in its hand reference, "
-        "sole boxes or grasps)\n");
-  } else if (s.lift_to_stand_N < s.object_weight_N) {
-    std::printf("verdict_balance: the robots stand at it only if they carry %.0f N of the object\n",
-                s.lift_to_stand_N);
-  } else {
-    std::printf(
-        "verdict_balance: no lift short of the object's weight (%.0f N) keeps the robots on their "
-        "soles at it\n",
-        s.object_weight_N);
-  }
+  if (verdicts.empty()) std::printf("verdict: the robots can start the object standing\n");
   return 0;
 }
 

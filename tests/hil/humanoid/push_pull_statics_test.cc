@@ -12,6 +12,7 @@
 #include "control/rbd/center_of_mass.h"
 #include "control/rbd/data.h"
 #include "control/rbd/urdf_loader.h"
+#include "hil/humanoid/push_pull_tasks.h"
 #include "tests/hil/humanoid/humanoid_test_util.h"
 
 namespace moth::hil {
@@ -25,13 +26,11 @@ struct Settled {
   PushPullShared* shared{nullptr};
 };
 
+// Loading settles the world (the builder does, for the statics warnings).
 Settled settle(const std::string& path) {
   Settled out{load_scenario(path), nullptr};
   for (auto& task : out.scenario.tasks) {
     if (auto* plant = dynamic_cast<PlantTask*>(task.get())) out.shared = &plant->shared();
-  }
-  if (out.shared != nullptr) {
-    settle_world(*out.shared, static_cast<double>(out.scenario.executive.period_ns) * 1e-9);
   }
   return out;
 }
