@@ -103,6 +103,13 @@ PushPullStatics push_pull_statics(const PushPullShared& shared) {
                                                       : std::numeric_limits<double>::infinity();
     out.lift_to_stand_N = std::isnan(lift) ? kNaN : std::max(out.lift_to_stand_N, lift);
   }
+  for (RobotStatics& s : out.robots) {
+    const double share_N = out.breakaway_force_N / n_robots;
+    s.hand_moment_to_stand_Nm =
+        std::isnan(s.tipping_force_N)
+            ? kNaN
+            : std::max(0.0, share_N * s.hand_height_m - s.weight_N * s.com_lever_m);
+  }
   if (out.robots.empty()) out.tipping_force_N = out.lift_to_stand_N = kNaN;
   out.feet_hold = out.feet_friction_N >= out.breakaway_force_N;
   out.robots_stand = out.lift_to_stand_N == 0.0;  // false when NaN
@@ -123,10 +130,16 @@ std::vector<ScenarioWarning> statics_warnings(const PushPullStatics& s) {
         s.lift_to_stand_N < s.object_weight_N
             ? "standing needs them to carry " + newtons(s.lift_to_stand_N) + " of it"
             : "no lift short of its weight lets them stand";
-    out.push_back(
-        {kRobotsTip, "the robots tip over their soles' edges at " + newtons(s.tipping_force_N) +
-                         " of hand load in all, below the object's breakaway " +
-                         newtons(s.breakaway_force_N) + "; " + remedy + " (moth statics)"});
+    double moment_Nm = 0.0;
+    for (const RobotStatics& r : s.robots)
+      moment_Nm = std::max(moment_Nm, r.hand_moment_to_stand_Nm);
+    out.push_back({kRobotsTip, "the robots tip over their soles' edges at " +
+                                   newtons(s.tipping_force_N) +
+                                   " of hand load in all, below the object's breakaway " +
+                                   newtons(s.breakaway_force_N) + "; " + remedy +
+                                   "; without lift, the grasps would have to pass up to " +
+                                   std::to_string(std::lround(moment_Nm)) +
+                                   " N m of pitch moment a robot (moth statics)"});
   }
   return out;
 }

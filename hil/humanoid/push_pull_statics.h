@@ -4,9 +4,14 @@
 // (Coulomb, the world's mu on feet and object alike), and each robot's tipping force, the
 // horizontal hand load at which its centre of pressure reaches the edge of its support polygon
 // (feet side by side: the soles' rectangles' extreme in the load's direction). Neither the
-// thesis' QP (eq. 4.3-4.16) nor its PD (eq. 4.17) has a term for either, so a scenario that
-// fails here cannot hold its feet still however the generator is tuned. `moth statics` prints
-// it; hil/humanoid/README.md, "Statics", has the figures of the shipped files.
+// thesis' QP (eq. 4.3-4.16) nor its PD (eq. 4.17) has a term for either. The friction figure
+// binds whatever the generator does: robots and object together meet the floor only through
+// the feet and the object's base, so the feet must hold the object's friction (lift aside). The
+// tipping figure is the robot alone with its hands passing forces; the welded grasps (§4.2.1)
+// can also pass a pitch moment, which hand_moment_to_stand_Nm sizes: a generator that had the
+// wrists pass it (and the object take it) could stand where tipping_force_N says it tips.
+// `moth statics` prints it; hil/humanoid/README.md, "Statics", has the figures of the shipped
+// files.
 //
 // Model (sagittal plane, world x; vertical hand forces and the dynamics left out): the robot's
 // weight m g at its centre of mass x_c, a horizontal hand load F at height h above the soles;
@@ -40,6 +45,11 @@ struct RobotStatics {
   double com_lever_m{0.0};
   double hand_lever_m{0.0};
   double tipping_force_N{0.0};  // m g com_lever / h: the largest horizontal hand load it holds
+  // The pitch moment (summed over the grasps, in the sense that rolls the robot towards the
+  // object) the object must pass to the hands for the robot to hold its equal share of the
+  // breakaway force flat-footed without lift: max(0, F_share h - m g com_lever). 0 when it stands
+  // on forces alone; NaN without tipping figures.
+  double hand_moment_to_stand_Nm{0.0};
 };
 
 struct PushPullStatics {

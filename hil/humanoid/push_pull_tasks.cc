@@ -471,6 +471,9 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
     set_finite(
         std::string("statics_tipping_force_") + role_name(shared_.model.robots[r].role) + "_N",
         statics.robots[r].tipping_force_N);
+    set_finite(std::string("statics_hand_moment_to_stand_") +
+                   role_name(shared_.model.robots[r].role) + "_Nm",
+               statics.robots[r].hand_moment_to_stand_Nm);
   }
   rt::HistogramSnapshot all;
   std::uint64_t failures = 0;

@@ -55,6 +55,7 @@ int print_statics(const std::string& path) {
     std::printf("%scom_lever_m: %.4f\n", k.c_str(), r.com_lever_m);
     std::printf("%shand_lever_m: %.4f\n", k.c_str(), r.hand_lever_m);
     std::printf("%stipping_force_N: %.1f\n", k.c_str(), r.tipping_force_N);
+    std::printf("%shand_moment_to_stand_Nm: %.1f\n", k.c_str(), r.hand_moment_to_stand_Nm);
   }
   std::printf("tipping_force_N: %.1f\n", s.tipping_force_N);
   std::printf("lift_to_stand_N: %.1f\n", s.lift_to_stand_N);

@@ -78,6 +78,12 @@ TEST(PushPullStatics, OneRobotPushTipsAtAThirdOfTheBreakaway) {
   const double lift = st.lift_to_stand_N;
   const double moment_restoring = push.weight_N * push.com_lever_m + lift * push.hand_lever_m;
   EXPECT_NEAR(moment_restoring, 0.8 * (st.object_weight_N - lift) * push.hand_height_m, 1e-6);
+  // Without lift, the grasps must pass the rest of the breakaway's moment: about 129 N m, more
+  // than hrp2.urdf's two 20 N m wrist pitch joints (and the thesis' Fig. 3.9, about 38 N m a hand).
+  EXPECT_NEAR(push.hand_moment_to_stand_Nm + push.weight_N * push.com_lever_m,
+              st.breakaway_force_N * push.hand_height_m, 1e-6);
+  EXPECT_GT(push.hand_moment_to_stand_Nm, 100.0);
+  EXPECT_LT(push.hand_moment_to_stand_Nm, 160.0);
 }
 
 TEST(PushPullStatics, TwoRobotsNeedToCarryA412NShareOfTheBox) {
@@ -104,6 +110,11 @@ TEST(PushPullStatics, TwoRobotsNeedToCarryA412NShareOfTheBox) {
   EXPECT_GT(st.robots[0].hand_lever_m, 0.0);
   EXPECT_LT(st.robots[1].hand_lever_m, 0.0);
   EXPECT_GT(st.lift_to_stand_N, st.object_weight_N);
+  for (const RobotStatics& robot : st.robots) {  // each its half of the breakaway
+    EXPECT_NEAR(robot.hand_moment_to_stand_Nm + robot.weight_N * robot.com_lever_m,
+                0.5 * st.breakaway_force_N * robot.hand_height_m, 1e-6)
+        << robot.name;
+  }
 }
 
 TEST(PushPullStatics, ALightObjectCanBeStartedStanding) {
@@ -116,6 +127,8 @@ TEST(PushPullStatics, ALightObjectCanBeStartedStanding) {
   EXPECT_TRUE(st.feet_hold);
   EXPECT_TRUE(st.robots_stand);
   EXPECT_DOUBLE_EQ(st.lift_to_stand_N, 0.0);
+  ASSERT_EQ(st.robots.size(), 1U);
+  EXPECT_DOUBLE_EQ(st.robots[0].hand_moment_to_stand_Nm, 0.0);  // forces alone hold it
 }
 
 // The keys of a loaded scenario's statics warnings.
@@ -176,6 +189,8 @@ void expect_tipping_as_the_plant(const std::string& file, const std::string& rol
   EXPECT_NEAR(load_N, model_N, 0.25 * model_N);
   // summary.json carries the same figures next to what the run did.
   EXPECT_NEAR(run.metrics.at("statics_tipping_force_" + role + "_N"), robot.tipping_force_N, 1e-9);
+  EXPECT_NEAR(run.metrics.at("statics_hand_moment_to_stand_" + role + "_Nm"),
+              robot.hand_moment_to_stand_Nm, 1e-9);
   EXPECT_NEAR(run.metrics.at("statics_breakaway_force_N"), 0.8 * 25.0 * kG, 1e-9);
 }
 

@@ -359,6 +359,7 @@ TEST(MothStatics, PrintsTheFiguresAndRefusesAnotherKind) {
   EXPECT_THAT(r.output, HasSubstr("object_breakaway_force_N: 1569.6"));
   EXPECT_THAT(r.output, HasSubstr("lift_for_friction_N: 412.0"));
   EXPECT_THAT(r.output, HasSubstr("push_tipping_force_N: "));
+  EXPECT_THAT(r.output, HasSubstr("push_hand_moment_to_stand_Nm: "));
   EXPECT_THAT(r.output, HasSubstr("feet_hold: no"));
   const Result other = run("statics " + kDemo);
   EXPECT_EQ(other.exit_code, 2);
