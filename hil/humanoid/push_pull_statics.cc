@@ -110,7 +110,16 @@ PushPullStatics push_pull_statics(const PushPullShared& shared) {
             ? kNaN
             : std::max(0.0, share_N * s.hand_height_m - s.weight_N * s.com_lever_m);
   }
-  if (out.robots.empty()) out.tipping_force_N = out.lift_to_stand_N = kNaN;
+  out.max_object_mass_feet_hold_kg = out.robots_weight_N / g;
+  out.max_object_mass_to_stand_kg = std::numeric_limits<double>::infinity();
+  for (const RobotStatics& s : out.robots) {
+    const double kg = std::max(0.0, n_robots * s.tipping_force_N) / (mu * g);
+    out.max_object_mass_to_stand_kg =
+        std::isnan(s.tipping_force_N) ? kNaN : std::min(out.max_object_mass_to_stand_kg, kg);
+  }
+  if (out.robots.empty()) {
+    out.tipping_force_N = out.lift_to_stand_N = out.max_object_mass_to_stand_kg = kNaN;
+  }
   out.feet_hold = out.feet_friction_N >= out.breakaway_force_N;
   out.robots_stand = out.lift_to_stand_N == 0.0;  // false when NaN
   return out;

@@ -67,6 +67,11 @@ struct PushPullStatics {
   // breakaway force without tipping: n m g d_c + L d_h >= mu_s (W_o - L) h per robot, solved for
   // L with each robot's own levers; the largest over the robots. 0 when none is needed.
   double lift_to_stand_N{0.0};
+  // The heaviest object (same mu, same world otherwise) the feet hold without lift: the robots'
+  // own mass, whatever mu; and the heaviest every robot holds its equal share of standing on
+  // forces alone: min over the robots of n tipping_force / (mu_s g) (NaN without figures).
+  double max_object_mass_feet_hold_kg{0.0};
+  double max_object_mass_to_stand_kg{0.0};
   bool feet_hold{false};  // feet_friction_N >= breakaway_force_N
   // Every robot holds its equal share of the breakaway force without lift (lift_to_stand_N is
   // 0), which the summed tipping force alone would not say for a weak robot beside a strong one.

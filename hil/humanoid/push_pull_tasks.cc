@@ -467,6 +467,8 @@ void PushPullMetricsTask::report(rt::Metrics& metrics) const {
   set_finite("statics_feet_friction_N", statics.feet_friction_N);
   set_finite("statics_lift_for_friction_N", statics.lift_for_friction_N);
   set_finite("statics_lift_to_stand_N", statics.lift_to_stand_N);
+  set_finite("statics_max_object_mass_feet_hold_kg", statics.max_object_mass_feet_hold_kg);
+  set_finite("statics_max_object_mass_to_stand_kg", statics.max_object_mass_to_stand_kg);
   for (std::size_t r = 0; r < statics.robots.size(); ++r) {
     set_finite(
         std::string("statics_tipping_force_") + role_name(shared_.model.robots[r].role) + "_N",

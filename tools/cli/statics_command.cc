@@ -59,6 +59,8 @@ int print_statics(const std::string& path) {
   }
   std::printf("tipping_force_N: %.1f\n", s.tipping_force_N);
   std::printf("lift_to_stand_N: %.1f\n", s.lift_to_stand_N);
+  std::printf("max_object_mass_feet_hold_kg: %.1f\n", s.max_object_mass_feet_hold_kg);
+  std::printf("max_object_mass_to_stand_kg: %.1f\n", s.max_object_mass_to_stand_kg);
   std::printf("feet_hold: %s\n", yes_no(s.feet_hold));
   std::printf("robots_stand: %s\n", yes_no(s.robots_stand));
   // The verdicts are the load's warnings (moth run and check-config print the same).

@@ -82,6 +82,11 @@ TEST(PushPullStatics, OneRobotPushTipsAtAThirdOfTheBreakaway) {
   // than hrp2.urdf's two 20 N m wrist pitch joints (and the thesis' Fig. 3.9, about 38 N m a hand).
   EXPECT_NEAR(push.hand_moment_to_stand_Nm + push.weight_N * push.com_lever_m,
               st.breakaway_force_N * push.hand_height_m, 1e-6);
+  // The heaviest box it pushes standing: its tipping force is mu_s of that box's weight.
+  EXPECT_NEAR(st.max_object_mass_to_stand_kg * 0.8 * kG, push.tipping_force_N, 1e-9);
+  EXPECT_GT(st.max_object_mass_to_stand_kg, 8.0);
+  EXPECT_LT(st.max_object_mass_to_stand_kg, 11.0);
+  EXPECT_NEAR(st.max_object_mass_feet_hold_kg, mass_kg, 1e-9);
   EXPECT_GT(push.hand_moment_to_stand_Nm, 100.0);
   EXPECT_LT(push.hand_moment_to_stand_Nm, 160.0);
 }
@@ -101,6 +106,10 @@ TEST(PushPullStatics, TwoRobotsNeedToCarryA412NShareOfTheBox) {
   EXPECT_NEAR(st.robots_weight_N, robots_kg * kG, 1e-9);
   EXPECT_NEAR(st.lift_for_friction_N, 0.5 * (200.0 - robots_kg) * kG, 1e-9);
   EXPECT_NEAR(st.lift_for_friction_N, 412.0, 1.0);  // HRP-2A and HRP-2, 58 kg each
+  EXPECT_NEAR(st.max_object_mass_feet_hold_kg, robots_kg, 1e-9);
+  // Each robot holds half the breakaway: the weaker (the puller, 57 N) bounds it at 2 x 57 N.
+  const double weaker_N = std::min(st.robots[0].tipping_force_N, st.robots[1].tipping_force_N);
+  EXPECT_NEAR(st.max_object_mass_to_stand_kg * 0.8 * kG, 2.0 * weaker_N, 1e-9);
   EXPECT_FALSE(st.feet_hold);
   EXPECT_FALSE(st.robots_stand);
   // Both drive +x: the pusher tips over its heels, the puller over its toes (it faces -x), and
@@ -129,6 +138,7 @@ TEST(PushPullStatics, ALightObjectCanBeStartedStanding) {
   EXPECT_DOUBLE_EQ(st.lift_to_stand_N, 0.0);
   ASSERT_EQ(st.robots.size(), 1U);
   EXPECT_DOUBLE_EQ(st.robots[0].hand_moment_to_stand_Nm, 0.0);  // forces alone hold it
+  EXPECT_GE(st.max_object_mass_to_stand_kg, 5.0);               // consistent with robots_stand
 }
 
 // The keys of a loaded scenario's statics warnings.

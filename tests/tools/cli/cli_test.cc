@@ -360,6 +360,7 @@ TEST(MothStatics, PrintsTheFiguresAndRefusesAnotherKind) {
   EXPECT_THAT(r.output, HasSubstr("lift_for_friction_N: 412.0"));
   EXPECT_THAT(r.output, HasSubstr("push_tipping_force_N: "));
   EXPECT_THAT(r.output, HasSubstr("push_hand_moment_to_stand_Nm: "));
+  EXPECT_THAT(r.output, HasSubstr("max_object_mass_to_stand_kg: 14.5"));
   EXPECT_THAT(r.output, HasSubstr("feet_hold: no"));
   const Result other = run("statics " + kDemo);
   EXPECT_EQ(other.exit_code, 2);
