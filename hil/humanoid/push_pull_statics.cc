@@ -110,13 +110,19 @@ PushPullStatics push_pull_statics(const PushPullShared& shared) {
             ? kNaN
             : std::max(0.0, share_N * s.hand_height_m - s.weight_N * s.com_lever_m);
   }
-  out.max_object_mass_feet_hold_kg = out.robots_weight_N / g;
+  // At mu_s = 0 nothing has to start the object: no bound while the robot stands unloaded.
+  bool any_without_figures = false;
   out.max_object_mass_to_stand_kg = std::numeric_limits<double>::infinity();
   for (const RobotStatics& s : out.robots) {
-    const double kg = std::max(0.0, n_robots * s.tipping_force_N) / (mu * g);
-    out.max_object_mass_to_stand_kg =
-        std::isnan(s.tipping_force_N) ? kNaN : std::min(out.max_object_mass_to_stand_kg, kg);
+    out.max_object_mass_feet_hold_kg += s.mass_kg;
+    if (std::isnan(s.tipping_force_N)) any_without_figures = true;
+    const double held_N = std::max(0.0, n_robots * s.tipping_force_N);
+    const double mass_kg = mu > 0.0       ? held_N / (mu * g)
+                           : held_N > 0.0 ? std::numeric_limits<double>::infinity()
+                                          : 0.0;
+    out.max_object_mass_to_stand_kg = std::min(out.max_object_mass_to_stand_kg, mass_kg);
   }
+  if (any_without_figures) out.max_object_mass_to_stand_kg = kNaN;
   if (out.robots.empty()) {
     out.tipping_force_N = out.lift_to_stand_N = out.max_object_mass_to_stand_kg = kNaN;
   }
@@ -148,7 +154,7 @@ std::vector<ScenarioWarning> statics_warnings(const PushPullStatics& s) {
                                    newtons(s.breakaway_force_N) + "; " + remedy +
                                    "; without lift, the grasps would have to pass up to " +
                                    std::to_string(std::lround(moment_Nm)) +
-                                   " N m of pitch moment a robot (moth statics)"});
+                                   " N m of pitch moment per robot (moth statics)"});
   }
   return out;
 }

@@ -10,7 +10,7 @@
 // tipping figure is the robot alone with its hands passing forces; the welded grasps (§4.2.1)
 // can also pass a pitch moment, which hand_moment_to_stand_Nm sizes: a generator that had the
 // wrists pass it (and the object take it) could stand where tipping_force_N says it tips.
-// `moth statics` prints it; hil/humanoid/README.md, "Statics", has the figures of the shipped
+// `moth statics` prints them; hil/humanoid/README.md, "Statics", has the figures of the shipped
 // files.
 //
 // Model (sagittal plane, world x; vertical hand forces and the dynamics left out): the robot's
@@ -68,8 +68,9 @@ struct PushPullStatics {
   // L with each robot's own levers; the largest over the robots. 0 when none is needed.
   double lift_to_stand_N{0.0};
   // The heaviest object (same mu, same world otherwise) the feet hold without lift: the robots'
-  // own mass, whatever mu; and the heaviest every robot holds its equal share of standing on
-  // forces alone: min over the robots of n tipping_force / (mu_s g) (NaN without figures).
+  // own mass, for any mu_s > 0; and the heaviest every robot holds its equal share of standing
+  // on forces alone: min over the robots of n tipping_force / (mu_s g) (NaN when a robot has no
+  // figures; infinite at mu_s = 0 for robots that stand unloaded).
   double max_object_mass_feet_hold_kg{0.0};
   double max_object_mass_to_stand_kg{0.0};
   bool feet_hold{false};  // feet_friction_N >= breakaway_force_N

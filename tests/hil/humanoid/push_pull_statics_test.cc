@@ -138,7 +138,9 @@ TEST(PushPullStatics, ALightObjectCanBeStartedStanding) {
   EXPECT_DOUBLE_EQ(st.lift_to_stand_N, 0.0);
   ASSERT_EQ(st.robots.size(), 1U);
   EXPECT_DOUBLE_EQ(st.robots[0].hand_moment_to_stand_Nm, 0.0);  // forces alone hold it
-  EXPECT_GE(st.max_object_mass_to_stand_kg, 5.0);               // consistent with robots_stand
+  // The same bound whatever the box: the robot's tipping force is mu_s of its weight.
+  EXPECT_NEAR(st.max_object_mass_to_stand_kg * 0.8 * kG, st.robots[0].tipping_force_N, 1e-9);
+  EXPECT_GE(st.max_object_mass_to_stand_kg, 5.0);  // consistent with robots_stand
 }
 
 // The keys of a loaded scenario's statics warnings.
@@ -158,6 +160,11 @@ TEST(PushPullStatics, LoadingWarnsOfWhatCannotStand) {
       << two.warnings[0].message;
   const Scenario push = load_scenario(ht::shipped("push-1robot.yaml"));
   EXPECT_EQ(statics_warning_keys(push), (std::vector<std::string>{kRobotsTip}));
+  ASSERT_FALSE(push.warnings.empty());
+  EXPECT_NE(push.warnings.back().message.find("carry 86 N of it; without lift, the grasps would "
+                                              "have to pass up to 129 N m of pitch moment"),
+            std::string::npos)
+      << push.warnings.back().message;
   const Scenario light = load_scenario(ht::scenario_copy(
       "push-1robot.yaml", "statics-5kg-warn.yaml", {{"mass_kg: 25", "mass_kg: 5"}}));
   EXPECT_TRUE(statics_warning_keys(light).empty());
@@ -176,7 +183,8 @@ void expect_tipping_as_the_plant(const std::string& file, const std::string& rol
   SCOPED_TRACE(file);
   Settled s = settle(ht::shipped(file));
   ASSERT_NE(s.shared, nullptr);
-  const RobotStatics robot = push_pull_statics(*s.shared).robots.at(0);
+  const PushPullStatics statics = push_pull_statics(*s.shared);
+  const RobotStatics robot = statics.robots.at(0);
   const RunOutcome run = ht::run_file(ht::shipped(file), 0.4);
   const auto column = [&](const std::string& c) { return run.column(role + "_" + c); };
   const auto margin_r = column("cop_edge_margin_r_foot_m");
@@ -201,6 +209,10 @@ void expect_tipping_as_the_plant(const std::string& file, const std::string& rol
   EXPECT_NEAR(run.metrics.at("statics_tipping_force_" + role + "_N"), robot.tipping_force_N, 1e-9);
   EXPECT_NEAR(run.metrics.at("statics_hand_moment_to_stand_" + role + "_Nm"),
               robot.hand_moment_to_stand_Nm, 1e-9);
+  EXPECT_NEAR(run.metrics.at("statics_max_object_mass_to_stand_kg"),
+              statics.max_object_mass_to_stand_kg, 1e-9);
+  EXPECT_NEAR(run.metrics.at("statics_max_object_mass_feet_hold_kg"),
+              statics.max_object_mass_feet_hold_kg, 1e-9);
   EXPECT_NEAR(run.metrics.at("statics_breakaway_force_N"), 0.8 * 25.0 * kG, 1e-9);
 }
 
