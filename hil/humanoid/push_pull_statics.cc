@@ -73,6 +73,7 @@ PushPullStatics push_pull_statics(const PushPullShared& shared) {
     if (s.drive_sign_x == 0 || !config.sole_support_set || data.grasps.empty() ||
         !(s.hand_height_m > 0.0)) {
       s.tip_edge_x_m = s.com_lever_m = s.hand_lever_m = s.tipping_force_N = kNaN;
+      s.hand_moment_to_stand_Nm = kNaN;
     } else {
       s.tip_edge_x_m = tip_edge_x(data, config, s.drive_sign_x);
       // The load pushes the robot towards -drive_sign, so the edge lies on that side of the
@@ -81,14 +82,21 @@ PushPullStatics push_pull_statics(const PushPullShared& shared) {
       s.com_lever_m = side * (s.com_x_m - s.tip_edge_x_m);
       s.hand_lever_m = side * (s.hand_x_m - s.tip_edge_x_m);
       s.tipping_force_N = tipping_force_N(s, 0.0);
+      const double share_N = out.breakaway_force_N / n_robots;
+      s.hand_moment_to_stand_Nm =
+          std::max(0.0, share_N * s.hand_height_m - s.weight_N * s.com_lever_m);
     }
     out.robots_weight_N += s.weight_N;
+    out.max_object_mass_feet_hold_kg += s.mass_kg;  // the feet hold the robots' own mass
     out.robots.push_back(s);
   }
   out.feet_friction_N = out.mu_static * out.robots_weight_N;
   out.lift_for_friction_N = std::max(0.0, 0.5 * (out.object_weight_N - out.robots_weight_N));
 
   const double mu = out.mu_static;
+  // At mu_s = 0 nothing has to start the object: no bound while the robot stands unloaded.
+  bool any_without_figures = false;
+  out.max_object_mass_to_stand_kg = std::numeric_limits<double>::infinity();
   for (const RobotStatics& s : out.robots) {
     out.tipping_force_N += s.tipping_force_N;  // NaN propagates: one robot without figures
     // A lift helps twice (less friction to beat, its weight on the hands restores) unless the
@@ -102,19 +110,7 @@ PushPullStatics push_pull_statics(const PushPullShared& shared) {
                         : gain > 0.0                  ? need / gain
                                                       : std::numeric_limits<double>::infinity();
     out.lift_to_stand_N = std::isnan(lift) ? kNaN : std::max(out.lift_to_stand_N, lift);
-  }
-  for (RobotStatics& s : out.robots) {
-    const double share_N = out.breakaway_force_N / n_robots;
-    s.hand_moment_to_stand_Nm =
-        std::isnan(s.tipping_force_N)
-            ? kNaN
-            : std::max(0.0, share_N * s.hand_height_m - s.weight_N * s.com_lever_m);
-  }
-  // At mu_s = 0 nothing has to start the object: no bound while the robot stands unloaded.
-  bool any_without_figures = false;
-  out.max_object_mass_to_stand_kg = std::numeric_limits<double>::infinity();
-  for (const RobotStatics& s : out.robots) {
-    out.max_object_mass_feet_hold_kg += s.mass_kg;
+
     if (std::isnan(s.tipping_force_N)) any_without_figures = true;
     const double held_N = std::max(0.0, n_robots * s.tipping_force_N);
     const double mass_kg = mu > 0.0       ? held_N / (mu * g)
